@@ -40,24 +40,26 @@ const Icp& icp() {
 Eigen::Isometry3d start(std::uint64_t i) { return random_perturbation(1000 + i % 16, 1.0, 25.0); }
 
 // Mean ICP iterations per registration and nanoseconds per kNN query (one query per reading point per iteration).
-void report(benchmark::State& state, double iterations, double queries, double seconds_matching) {
+void report(benchmark::State& state, double iterations, double queries, double searches, double seconds_matching) {
   state.counters["icp_iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
   state.counters["ns_per_knn_query"] = 1e9 * seconds_matching / std::max(1.0, queries);
+  state.counters["tree_search_share"] = searches / std::max(1.0, queries);
 }
 
 // Runs `registration(i)` per benchmark iteration and reports ICP iterations and ns per kNN query.
 template <class F>
 void run(benchmark::State& state, F&& registration) {
   std::uint64_t i = 0;
-  double iters = 0, match_s = 0, queries = 0;
+  double iters = 0, match_s = 0, queries = 0, searches = 0;
   for (auto _ : state) {
     const Result r = registration(i++);
     benchmark::DoNotOptimize(r.transform);
     iters += r.iterations;
     match_s += r.times.matching;
     queries += r.iterations * static_cast<double>(r.reading_points);
+    searches += static_cast<double>(r.knn_searches);
   }
-  report(state, iters, queries, match_s);
+  report(state, iters, queries, searches, match_s);
 }
 
 // End to end: filter both clouds, build the kd-tree, align (what `robicp register` does).

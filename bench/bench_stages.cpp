@@ -57,5 +57,5 @@ void BM_KnnQuery(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_PointToPlaneSolve)->Arg(57000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_KnnQuery)->Args({3, 0})->Args({3, 30})->Args({20, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KnnQuery)->Args({1, 0})->Args({3, 0})->Args({4, 0})->Args({4, 30})->Args({4, 100})->Args({20, 0})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -103,8 +103,9 @@ TEST(TrackedKnn, ExactUnderSmallAndLargeMotions) {
   const Matrix3Xf pts = random_points(5000, 7, 5.f);
   const KdTree tree(pts);
   Matrix3Xf queries = random_points(1000, 8, 5.f);
+  for (int extra : {1, 4})
   for (float max_dist : {std::numeric_limits<float>::infinity(), 0.4f}) {
-    TrackedKnn tracked(tree, 3, max_dist);
+    TrackedKnn tracked(tree, 3, max_dist, extra);
     Index skipped_small = 0;
     Rng rng(9);
     for (int step = 0; step < 12; ++step) {
@@ -124,6 +125,30 @@ TEST(TrackedKnn, ExactUnderSmallAndLargeMotions) {
         }
       }
     }
-    EXPECT_GT(skipped_small, 8 * queries.cols() / 2) << "small moves should mostly skip the tree; max_dist " << max_dist;
+    EXPECT_GT(skipped_small, 8 * queries.cols() / 2) << "small moves should mostly skip the tree; max_dist " << max_dist << " extra " << extra;
+  }
+}
+
+// All-kNN (each point's neighbours within its own cloud, bounded by the previous query's) equals per-point kNN.
+TEST(KdTree, AllKnnMatchesPerPointQueries) {
+  const Matrix3Xf pts = random_points(3000, 11, 5.f);
+  const KdTree tree(pts);
+  for (float max_dist : {std::numeric_limits<float>::infinity(), 0.5f}) {
+    const int k = 20;
+    std::vector<int> ids(static_cast<size_t>(k * pts.cols()));
+    std::vector<float> d2(ids.size());
+    tree.knn_all(k, ids.data(), d2.data(), max_dist * max_dist);
+    for (Index i = 0; i < pts.cols(); ++i) {
+      const auto expected = brute_knn(pts, pts.col(i), k, max_dist * max_dist);
+      ASSERT_EQ(ids[static_cast<size_t>(i * k)], i) << "a point is its own nearest neighbour";
+      for (int j = 0; j < k; ++j) {
+        const size_t at = static_cast<size_t>(i * k + j);
+        if (j < static_cast<int>(expected.size())) {
+          ASSERT_FLOAT_EQ(d2[at], expected[static_cast<size_t>(j)]) << "point " << i << " rank " << j;
+        } else {
+          ASSERT_EQ(ids[at], -1);
+        }
+      }
+    }
   }
 }

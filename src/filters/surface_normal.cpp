@@ -120,11 +120,11 @@ void SurfaceNormalFilter::apply(PointCloud& cloud, Rng&) const {
   const float max_d2 = std::isinf(o_.max_dist) ? o_.max_dist : o_.max_dist * o_.max_dist;
   const KdTree tree(cloud.points);
   std::vector<int> ids(static_cast<size_t>(k * n_pts));  // every neighbourhood: smoothing and matchedIds use them
-  std::vector<float> d2(static_cast<size_t>(k));
+  std::vector<float> d2(static_cast<size_t>(k * n_pts));
+  tree.knn_all(k, ids.data(), d2.data(), max_d2);
   Outputs out(o_, n_pts);
   for (Index i = 0; i < n_pts; ++i) {
     int* nn = ids.data() + i * k;
-    tree.knn(cloud.points.col(i).data(), k, nn, d2.data(), max_d2);
     const int n = compact(nn, k);
     Pca pca;
     if (n > 0)

@@ -18,8 +18,8 @@ struct CloudAdaptor {
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor, float, int>,
                                                  CloudAdaptor, 3, int>;
 
-// k-best result set whose bound starts at `bound` (max distance or the seeds' k-th distance).
-// Keeps ids unique, since the tree revisits the seeds.
+// k-best result set whose bound starts at `bound`: the max distance, or a distance that k known points are
+// within (so the search prunes from the first node).
 class BoundedKnn {
  public:
   using DistanceType = float;
@@ -28,13 +28,12 @@ class BoundedKnn {
     std::fill(ids_, ids_ + k_, -1);
     std::fill(d2_, d2_ + k_, bound);
   }
-  // Inserts (dist, id) keeping the k best sorted; duplicates ignored.
+  // Inserts (dist, id) keeping the k best sorted. The tree checks a leaf against the bound it had on
+  // entering the leaf, so an offer may be worse than the current k-th.
   bool addPoint(float dist, int id) {
     if (dist > d2_[k_ - 1] || (dist == d2_[k_ - 1] && ids_[k_ - 1] != -1)) return true;
-    for (int j = 0; j < k_; ++j)
-      if (ids_[j] == id) return true;
     int i = k_ - 1;
-    for (; i > 0 && (ids_[i - 1] == -1 || d2_[i - 1] > dist); --i) {  // empty slots sort last
+    for (; i > 0 && d2_[i - 1] > dist; --i) {
       d2_[i] = d2_[i - 1];
       ids_[i] = ids_[i - 1];
     }
@@ -50,6 +49,17 @@ class BoundedKnn {
   int* ids_;
   float* d2_;
 };
+
+// A bound just above the largest of the candidates' squared distances (float rounding margin), capped.
+float candidate_bound(const Matrix3Xf& pts, const float* q, const int* cand, int n, float cap) {
+  const Eigen::Map<const Eigen::Vector3f> qv(q);
+  float worst = 0;
+  for (int j = 0; j < n; ++j) {
+    if (cand[j] < 0) return cap;  // fewer than k candidates: no bound
+    worst = std::max(worst, (pts.col(cand[j]) - qv).squaredNorm());
+  }
+  return std::min(cap, worst * (1 + 1e-5f) + std::numeric_limits<float>::min());
+}
 }  // namespace
 
 // The tree's points are stored in leaf order, so a leaf's points are contiguous in memory (a search reads
@@ -108,15 +118,29 @@ int KdTree::knn(const float* q, int k, int* ids, float* d2, float max_dist2) con
 int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int* ids, float* d2,
                        float max_dist2) const {
   if (k <= 0) return 0;
-  if (size() == 0) return knn(q, k, ids, d2, max_dist2);
-  BoundedKnn result(k, ids, d2, max_dist2);
-  for (int s = 0; s < n_seeds; ++s) {
-    if (seeds[s] < 0 || seeds[s] >= size()) continue;
-    const float dist = (points_.col(seeds[s]) - Eigen::Map<const Eigen::Vector3f>(q)).squaredNorm();
-    if (dist <= max_dist2) result.addPoint(dist, impl_->slot[static_cast<size_t>(seeds[s])]);
-  }
+  if (size() == 0 || n_seeds < k) return knn(q, k, ids, d2, max_dist2);
+  int slots[64];
+  const int n = std::min(k, 64);
+  for (int s = 0; s < n; ++s)
+    slots[s] = seeds[s] >= 0 && seeds[s] < size() ? impl_->slot[static_cast<size_t>(seeds[s])] : -1;
+  BoundedKnn result(k, ids, d2, candidate_bound(impl_->sorted, q, slots, n, max_dist2));
   impl_->tree.findNeighbors(result, q, nanoflann::SearchParams());
   return finish(k, ids, d2, impl_->original);
+}
+
+void KdTree::knn_all(int k, int* ids, float* dists2, float max_dist2) const {
+  if (k <= 0) return;
+  const Impl& t = *impl_;
+  std::vector<int> prev(static_cast<size_t>(k), -1);  // last query's answer, in slots
+  for (Index s = 0; s < size(); ++s) {
+    // Leaf order: consecutive queries are neighbours, so the last answer bounds this search from the start.
+    const float* q = t.sorted.col(s).data();
+    const Index at = static_cast<Index>(t.original[static_cast<size_t>(s)]) * k;
+    BoundedKnn result(k, ids + at, dists2 + at, candidate_bound(t.sorted, q, prev.data(), k, max_dist2));
+    t.tree.findNeighbors(result, q, nanoflann::SearchParams());
+    std::copy(ids + at, ids + at + k, prev.begin());
+    finish(k, ids + at, dists2 + at, t.original);
+  }
 }
 
 }  // namespace robicp

@@ -11,8 +11,11 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kReach = 1.25f;  // search radius / max_dist
 }  // namespace
 
-TrackedKnn::TrackedKnn(const KdTree& tree, int k, float max_dist)
-    : tree_(tree), k_(std::min(k, kMaxTracked - 1)), kk_(k_ + 1), max_dist_(max_dist) {}
+TrackedKnn::TrackedKnn(const KdTree& tree, int k, float max_dist, int extra)
+    : tree_(tree),
+      k_(std::clamp(k, 1, kMaxTracked - 1)),
+      kk_(std::min(k_ + std::max(extra, 1), kMaxTracked)),
+      max_dist_(max_dist) {}
 
 void TrackedKnn::update(const Matrix3Xf& queries) {
   const Index n = queries.cols();
@@ -64,44 +67,41 @@ bool TrackedKnn::reuse(const float* q, Index i) {
   const float moved = (p - anchors_.col(i)).norm();
   const int* t_ids = tracked_ids_.data() + i * kk_;
   const float* t_d = tracked_d_.data() + i * kk_;
-  // Outsiders were at least d_out from the anchor: the (k+1)-th neighbour, or the search reach if none.
-  const float d_out = t_ids[k_] >= 0 ? t_d[k_] : max_dist_ * kReach;
+  // Outsiders were at least as far from the anchor as the last tracked neighbour (or the search reach if
+  // the set is not full), so now at least d_out - moved from the query.
+  const float d_out = t_ids[kk_ - 1] >= 0 ? t_d[kk_ - 1] : max_dist_ * kReach;
   const float outsider_min = d_out - moved;
 
-  int* ids = ids_.data() + i * k_;
-  float* d2 = dists2_.data() + i * k_;
+  // Members' new distances, the k closest kept sorted (insertion: kk is small).
+  int ids[kMaxTracked];
+  float d2[kMaxTracked];
   int members = 0;
-  float farthest = 0;
-  for (int j = 0; j < k_; ++j) {
+  for (int j = 0; j < kk_; ++j) {
     if (t_ids[j] < 0) continue;
-    const float d = (tree_.points().col(t_ids[j]) - p).norm();
-    farthest = std::max(farthest, d);
-    ids[members] = t_ids[j];
-    d2[members++] = d * d;
-  }
-  // Float rounding margin: never claim a tie is resolved.
-  const float margin = 1e-5f * (1.f + farthest);
-  const bool outsiders_out_of_range = outsider_min > max_dist_ + margin;
-  const bool members_win = members == k_ && farthest <= max_dist_ && outsider_min > farthest + margin;
-  if (!outsiders_out_of_range && !members_win) return false;
-
-  // Keep members within max_dist, closest first (k is small: insertion sort).
-  int kept = 0;
-  for (int j = 0; j < members; ++j) {
-    if (d2[j] > max_dist_ * max_dist_) continue;
-    const int id = ids[j];
-    const float dist = d2[j];
-    int pos = kept++;
+    const float dist = (tree_.points().col(t_ids[j]) - p).squaredNorm();
+    int pos = members++;
     for (; pos > 0 && d2[pos - 1] > dist; --pos) {
       ids[pos] = ids[pos - 1];
       d2[pos] = d2[pos - 1];
     }
-    ids[pos] = id;
+    ids[pos] = t_ids[j];
     d2[pos] = dist;
   }
-  for (int j = kept; j < k_; ++j) {
-    ids[j] = -1;
-    d2[j] = kInf;
+  const int have = std::min(members, k_);
+  const float kth = have > 0 ? std::sqrt(d2[have - 1]) : 0.f;
+  // Float rounding margin: never claim a tie is resolved.
+  const float margin = 1e-5f * (1.f + kth);
+  const bool outsiders_out_of_range = outsider_min > max_dist_ + margin;
+  const bool members_win = have == k_ && kth <= max_dist_ && outsider_min > kth + margin;
+  if (!outsiders_out_of_range && !members_win) return false;
+
+  int* out_ids = ids_.data() + i * k_;
+  float* out_d2 = dists2_.data() + i * k_;
+  const float max_d2 = max_dist_ * max_dist_;
+  for (int j = 0; j < k_; ++j) {
+    const bool in_range = j < have && d2[j] <= max_d2;
+    out_ids[j] = in_range ? ids[j] : -1;
+    out_d2[j] = in_range ? d2[j] : kInf;
   }
   return true;
 }

@@ -148,6 +148,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     ws.moved.noalias() = R * reading.points;
     ws.moved.colwise() += t;
     match(knn, ws);
+    r.knn_searches += knn.searched();
     r.times.matching += since(t0);
     if (ws.reading_ids.empty()) {
       r.status = Status::Failed;

@@ -28,6 +28,10 @@ class KdTree {
   int knn_seeded(const float* query, int k, const int* seed_ids, int n_seeds, int* ids, float* dists2,
                  float max_dist2 = std::numeric_limits<float>::infinity()) const;
 
+  // kNN of every point of the tree itself (each is its own first neighbour): ids and dists2 hold k entries
+  // per point, in the caller's order. Queries run in leaf order, each bounded by its predecessor's answer.
+  void knn_all(int k, int* ids, float* dists2, float max_dist2 = std::numeric_limits<float>::infinity()) const;
+
  private:
   struct Impl;
   Matrix3Xf points_;

@@ -1,10 +1,11 @@
 #pragma once
 // Exact kNN of query points that move a little between ICP iterations.
 //
-// Each query keeps its k+1 nearest reference points from its last tree search and the position it was
-// searched at. While it has moved by d, every point outside that set is still at least (D_out - d) away and
-// every member at most (its new distance): if the members stay closer than any outsider can be, the k
-// nearest are still the members (triangle inequality) and only their distances are recomputed.
+// Each query keeps its k + extra nearest reference points from its last tree search and the position it was
+// searched at. While it has moved by d, every point outside that set is still at least (D_out - d) away,
+// D_out being the last tracked distance: if the k closest members (new distances) are closer than any
+// outsider can be, they are the k nearest (triangle inequality) and the tree is skipped. More extra
+// neighbours widen that margin at the price of a slightly longer search.
 // Late iterations move by millimetres, so most queries skip the tree.
 #include <limits>
 #include <vector>
@@ -15,7 +16,7 @@ namespace robicp {
 
 class TrackedKnn {
  public:
-  TrackedKnn(const KdTree& tree, int k, float max_dist = std::numeric_limits<float>::infinity());
+  TrackedKnn(const KdTree& tree, int k, float max_dist = std::numeric_limits<float>::infinity(), int extra = 1);
 
   // New positions of the queries (same count every call; the first call searches all of them).
   void update(const Matrix3Xf& queries);

@@ -49,6 +49,7 @@ struct Result {
   std::string message;      // why it stopped, failed, or what was degenerate
   double inlier_ratio = 0;  // matches with weight > 0 / matches, last iteration
   Index reading_points = 0, reference_points = 0;  // after the data filters
+  Index knn_searches = 0;   // kd-tree searches (the rest of the kNN queries were answered by tracking)
   StageTimes times;
   bool ok() const { return status != Status::Failed; }
 };
