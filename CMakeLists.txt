@@ -50,7 +50,7 @@ if(ROBICP_STUDY_SOURCES)
   find_package(SQLite3 REQUIRED)
   add_library(robicp_study ${ROBICP_STUDY_SOURCES})
   target_include_directories(robicp_study PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/study/include>)
-  target_link_libraries(robicp_study PUBLIC robicp PRIVATE nanoflann::nanoflann SQLite::SQLite3)
+  target_link_libraries(robicp_study PUBLIC robicp PRIVATE nanoflann::nanoflann SQLite::SQLite3 yaml-cpp)
   target_compile_options(robicp_study PRIVATE -Wall -Wextra)
 endif()
 

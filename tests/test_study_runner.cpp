@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "robicp/error.hpp"
 #include "robicp/study/plan.hpp"
@@ -16,6 +17,7 @@ namespace {
 // A tiny plan: one small simulated environment, two pairs, a few filters.
 PlanOptions tiny() {
   PlanOptions o = preset("smoke");
+  o.sources = {"sim:structured"};
   o.filters = {"L2", "Cauchy MAD", "Var. Trim."};
   o.grid = GridSize{1, 1, 2};
   o.perturbations = 2;
@@ -72,6 +74,63 @@ TEST(StudyPlan, GridsFollowThePaper) {
   const auto z1 = log_grid(1e-6, 0.1, 20, false);
   EXPECT_LT(z1.back(), 0.1);  // Z1 = [1e-6, 0.1[
   EXPECT_NEAR(std::log10(z1[1]) - std::log10(z1[0]), 0.25, 1e-12);
+}
+
+// Presets: sources x pairs x configurations x perturbations, configurations from the grid sizes
+// (L1, L2; 9 M-estimators/Student on the two log grids; Max. Dist., Trim, Var. Trim. on the linear one).
+TEST(StudyPlan, PresetSizes) {
+  struct Expected {
+    const char* name;
+    int sources, pairs, perturbations, configs;
+  };
+  for (const Expected& e : {Expected{"smoke", 3, 2, 32, 2 + 9 * (1 + 2) + 3 * 2},
+                            Expected{"quick", 3, 4, 8, 2 + 9 * (2 + 8) + 3 * 6},
+                            Expected{"paper", 3, 12, 128, 2 + 9 * (20 + 30) + 3 * 20}}) {
+    const Plan plan(preset(e.name));
+    EXPECT_EQ(static_cast<int>(plan.options().sources.size()), e.sources) << e.name;
+    EXPECT_EQ(plan.options().pairs, e.pairs) << e.name;
+    EXPECT_EQ(plan.options().perturbations, e.perturbations) << e.name;
+    EXPECT_EQ(static_cast<int>(plan.configs().size()), e.configs) << e.name;
+    EXPECT_EQ(plan.size(), static_cast<std::int64_t>(e.sources) * e.pairs * e.configs * e.perturbations) << e.name;
+    std::set<std::string> filters;
+    for (const auto& c : plan.configs()) filters.insert(c.filter);
+    EXPECT_EQ(filters.size(), 14u) << e.name << ": every filter of Table III";
+  }
+  EXPECT_EQ(Plan(preset("smoke")).size(), 6720);
+  EXPECT_EQ(Plan(preset("quick")).size(), 10560);
+}
+
+// The paper's perturbation on 10 000 draws: translation uniform in the 1 m ball, angle uniform in
+// [0, 25] deg, axis uniform on the sphere.
+TEST(StudyPlan, PerturbationStatisticsOn10000Draws) {
+  const Plan plan(preset("quick"));
+  StudyPair pair;  // identity truth: the initial transform is the perturbation
+  const int n = 10000;
+  int inner = 0;
+  double angle_sum = 0, max_t = 0, max_angle = 0;
+  Eigen::Vector3d axis_mean = Eigen::Vector3d::Zero(), axis_sq = Eigen::Vector3d::Zero(), t_mean = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Isometry3d T = plan.initial(pair, i / 128, i % 128);
+    const double t = T.translation().norm();
+    const Eigen::AngleAxisd aa(T.linear());
+    max_t = std::max(max_t, t);
+    max_angle = std::max(max_angle, aa.angle());
+    inner += t <= 0.5;
+    angle_sum += aa.angle();
+    axis_mean += aa.axis();
+    axis_sq += aa.axis().cwiseAbs2();
+    t_mean += T.translation();
+  }
+  EXPECT_LE(max_t, 1.0);
+  EXPECT_GT(max_t, 0.99);
+  EXPECT_LE(max_angle, 25 * M_PI / 180 + 1e-12);
+  EXPECT_GT(max_angle, 24.9 * M_PI / 180);
+  // Uniform in the ball: P(|t| <= r) = r^3, so 1/8 inside half the radius (binomial sd 0.0033).
+  EXPECT_NEAR(inner / double(n), 0.125, 0.015);
+  EXPECT_NEAR(angle_sum / n * 180 / M_PI, 12.5, 0.3);  // sd of the mean 0.072 deg
+  EXPECT_LT((axis_mean / n).norm(), 0.04);                // isotropic axis: zero mean ...
+  for (int r = 0; r < 3; ++r) EXPECT_NEAR(axis_sq[r] / n, 1.0 / 3, 0.02);  // ... equal second moments
+  EXPECT_LT((t_mean / n).norm(), 0.03);
 }
 
 TEST(StudyPlan, JobIdsRoundTripAndGroupPairs) {

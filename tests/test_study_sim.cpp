@@ -221,6 +221,31 @@ TEST(SimLidar, BadOptionsThrow) {
 
 // ---- Simulated datasets ----
 
+// Ground-truth overlap: a point counts when the scanner would see it (range, field of view, occlusion).
+TEST(SimLidar, VisibleFractionHonoursRangeFieldOfViewAndOcclusion) {
+  Scene scene;
+  scene.emplace<Plane>(Vec3::UnitX(), 10.0);                                      // a wall at x = 10
+  scene.emplace<Box>(Vec3(5, 5, 0), Vec3(0.5, 0.5, 2));                           // a pillar at (5, 5)
+  scene.build();
+  LidarOptions o;  // -60..75 deg, 0.3..30 m
+  const Eigen::Isometry3d at_origin = Eigen::Isometry3d::Identity();
+  Matrix3Xf on_wall(3, 3);
+  on_wall << 10, 10, 10, -2, 0, 2, 0, 1, -1;
+  EXPECT_DOUBLE_EQ(visible_fraction(scene, at_origin, o, on_wall), 1.0);
+  Matrix3Xf behind_pillar(3, 1);  // on the wall, straight behind the pillar seen from the origin
+  behind_pillar << 10, 10, 0;
+  EXPECT_DOUBLE_EQ(visible_fraction(scene, at_origin, o, behind_pillar), 0.0);
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() = Vec3(-25, 0, 0);  // 35 m from the wall: beyond max_range
+  EXPECT_DOUBLE_EQ(visible_fraction(scene, far, o, on_wall), 0.0);
+  Matrix3Xf overhead(3, 1);  // straight up: above the 75 deg top ring
+  overhead << 0.5, 0, 8;
+  EXPECT_DOUBLE_EQ(visible_fraction(scene, at_origin, o, overhead), 0.0);
+  Matrix3Xf mixed(3, 4);  // every 2nd point (stride 2): the first and third, one hidden
+  mixed << 10, 0, 10, 0, 0, 0, 10, 0, 0, 0, 0, 0;
+  EXPECT_DOUBLE_EQ(visible_fraction(scene, at_origin, o, mixed, 2), 0.5);
+}
+
 const Environment kEnvironments[] = {Environment::Structured, Environment::SemiStructured, Environment::Unstructured};
 
 bool same(const PointCloud& a, const PointCloud& b) { return a.size() == b.size() && a.points == b.points; }
@@ -328,5 +353,28 @@ TEST(SimDataset, ConsecutiveScansOverlapAndOverlapFallsAlongTheWalk) {
   }
 }
 
+// The simulator's overlap matrix is its ground truth: 1 on the diagonal, high for neighbours on the walk,
+// falling with distance, and enough spread for the study's 40-100 % pairs.
+TEST(SimDataset, OverlapMatrixIsVisibilityAndFallsAlongTheWalk) {
+  for (Environment env : kEnvironments) {
+    SimOptions o = SimOptions::small();
+    o.scans = 16;
+    const SimulatedDataset ds(env, 1, o);
+    const Eigen::MatrixXd& m = ds.overlap_matrix();
+    ASSERT_EQ(m.rows(), 16);
+    EXPECT_TRUE(m.diagonal().isOnes()) << to_string(env);
+    EXPECT_GE(m.minCoeff(), 0.0);
+    EXPECT_LE(m.maxCoeff(), 1.0);
+    EXPECT_GT(m(0, 1), 0.8) << to_string(env);
+    EXPECT_GT(m(0, 1), m(0, 8)) << to_string(env);
+    int in_range = 0;
+    for (int r = 0; r < 16; ++r)
+      for (int c = 0; c < 16; ++c) in_range += r != c && m(r, c) >= 0.4 && m(r, c) <= 0.6;
+    EXPECT_GT(in_range, 0) << to_string(env) << ": no pair near 50 % overlap";
+    EXPECT_TRUE(m.isApprox(SimulatedDataset(env, 1, o).overlap_matrix())) << "deterministic";
+  }
+}
+
 }  // namespace
 }  // namespace robicp::study::sim
+

@@ -7,4 +7,6 @@ void add_register_command(CLI::App& app);
 void add_list_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+// `study slurm|status|merge`, added under `study`.
+void add_cluster_commands(CLI::App& study);
 }  // namespace robicp::cli

@@ -1,8 +1,11 @@
 // `robicp study plan|run`: the paper's experiment on the built-in simulator or the user's scans.
+// The cluster sub-commands (slurm, status, merge) are in cluster_cmd.cpp.
 #include <cstdio>
 #include <memory>
 
 #include "commands.hpp"
+#include "robicp/error.hpp"
+#include "robicp/study/cluster/plan_file.hpp"
 #include "robicp/study/plan.hpp"
 #include "robicp/study/runner.hpp"
 
@@ -15,8 +18,14 @@ struct StudyOptions {
   int pairs = -1, perturbations = -1;
   std::string config;
   std::uint64_t seed = 1;
+  int shards = 1;
+  std::string out, plan_file;
+  int shard = -1;
   study::RunOptions run;
 };
+
+// Options that define a plan, which --plan fixes instead.
+const char* const kPlanOptions[] = {"--preset", "--source", "--filter", "--pairs", "--perturbations", "--config", "--seed"};
 
 // The preset, then the options given on the command line on top of it.
 study::Plan make_plan(const StudyOptions& o) {
@@ -56,15 +65,44 @@ void add_study_command(CLI::App& app) {
 
   CLI::App* plan = study->add_subcommand("plan", "Print the plan and its number of registrations");
   add_plan_options(plan, *o);
-  plan->callback([o] { print_plan(make_plan(*o)); });
+  plan->add_option("--shards", o->shards, "split into this many shards of whole pairs (for `study slurm`)")->capture_default_str();
+  plan->add_option("--out,-o", o->out, "write the plan file (YAML) for `study run --plan`, `study slurm`");
+  plan->callback([o] {
+    const study::Plan plan = make_plan(*o);
+    print_plan(plan);
+    study::shard_pairs(plan.pair_count(), o->shards, 0);  // validates --shards
+    if (o->out.empty()) return;
+    study::write_plan_file(o->out, study::PlanFile{plan.options(), o->shards});
+    std::printf("wrote %s: %d shards of about %lld registrations\n", o->out.c_str(), o->shards,
+                static_cast<long long>(plan.size() / o->shards));
+  });
 
   CLI::App* run = study->add_subcommand("run", "Run the plan on local cores into a SQLite database (resumes)");
   add_plan_options(run, *o);
-  run->add_option("--db", o->run.database, "results database (created, or continued)")->required();
+  run->add_option("--plan", o->plan_file, "run this plan file (from `study plan --out`) instead of plan options")->check(CLI::ExistingFile);
+  run->add_option("--shard", o->shard, "run only this shard of the plan file (default database: next to the plan)");
+  run->add_option("--db", o->run.database, "results database (created, or continued)");
   run->add_option("--threads,-j", o->run.threads, "worker threads (0 = all cores)")->capture_default_str();
   run->add_flag("!--no-progress", o->run.progress, "no progress bar");
-  run->callback([o] {
-    const study::Plan plan = make_plan(*o);
+  run->callback([o, run] {
+    std::unique_ptr<study::Plan> plan_ptr;
+    if (!o->plan_file.empty()) {
+      for (const char* opt : kPlanOptions)
+        if (run->count(opt) > 0) throw Error(std::string("--plan fixes the plan: drop ") + opt);
+      const study::PlanFile pf = study::read_plan_file(o->plan_file);
+      plan_ptr = std::make_unique<study::Plan>(pf.options);
+      if (o->shard >= 0) {
+        o->run.shard = o->shard;
+        o->run.shards = pf.shards;
+        study::shard_pairs(plan_ptr->pair_count(), pf.shards, o->shard);  // validates --shard
+        if (o->run.database.empty()) o->run.database = study::shard_db_path(o->plan_file, o->shard);
+      }
+    } else {
+      if (o->shard >= 0) throw Error("--shard needs --plan (a plan file split into shards by `study plan --shards N --out P`)");
+      plan_ptr = std::make_unique<study::Plan>(make_plan(*o));
+    }
+    if (o->run.database.empty()) throw Error("--db is required (or --plan with --shard)");
+    const study::Plan& plan = *plan_ptr;
     print_plan(plan);
     const study::RunSummary s = study::run_study(plan, o->run);
     std::printf("ran %lld registrations in %.1f s (%.1f/s); %lld were already in %s; %lld of %lld done\n",
@@ -72,6 +110,8 @@ void add_study_command(CLI::App& app) {
                 static_cast<long long>(s.already), o->run.database.c_str(), static_cast<long long>(s.already + s.ran),
                 static_cast<long long>(s.total));
   });
+
+  add_cluster_commands(*study);
 }
 
 }  // namespace robicp::cli

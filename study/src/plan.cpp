@@ -23,14 +23,13 @@ PlanOptions preset(const std::string& name) {
   if (name == "quick") {
     o.pairs = 4;
     o.perturbations = 8;
-    o.grid = GridSize{2, 6, 5};
+    o.grid = GridSize{2, 8, 6};
     o.sim_scans = 20;
     return o;
   }
   if (name == "smoke") {
-    o.sources = {"sim:structured"};
     o.pairs = 2;
-    o.perturbations = 2;
+    o.perturbations = 32;
     o.grid = GridSize{1, 2, 2};
     o.small_scans = true;
     o.sim_scans = 10;

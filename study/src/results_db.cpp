@@ -62,14 +62,27 @@ std::string text_col(sqlite3_stmt* s, int i) {
 }
 }  // namespace
 
-ResultsDb::ResultsDb(const std::string& path) : path_(path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+ResultsDb::ResultsDb(const std::string& path, Mode mode) : path_(path) {
+  const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
     throw Error(path + ": cannot open results database: " + msg);
   }
   sqlite3_busy_timeout(db_, 10000);
+  if (mode == Mode::ReadOnly) {
+    try {
+      Stmt st(db_, "SELECT COUNT(*) FROM sqlite_master WHERE name IN ('meta', 'registrations')", path_);
+      if (sqlite3_step(st.s) != SQLITE_ROW || sqlite3_column_int(st.s, 0) != 2)
+        throw Error(path + ": not a robicp results database (no meta and registrations tables)");
+    } catch (...) {
+      sqlite3_close(db_);
+      db_ = nullptr;
+      throw;
+    }
+    return;
+  }
   // WAL + synchronous=NORMAL: a committed transaction survives a killed process.
   exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
   exec(kSchema);
@@ -145,6 +158,27 @@ void ResultsDb::insert(const std::vector<Row>& rows) {
     throw;
   }
   exec("COMMIT");
+}
+
+void ResultsDb::copy_rows_from(const std::string& other) {
+  Stmt attach(db_, "ATTACH DATABASE ? AS source", path_);
+  sqlite3_bind_text(attach.s, 1, other.c_str(), -1, SQLITE_TRANSIENT);
+  if (sqlite3_step(attach.s) != SQLITE_DONE) throw Error(other + ": cannot attach: " + sqlite3_errmsg(db_));
+  try {
+    exec("BEGIN IMMEDIATE");
+    char* err = nullptr;
+    if (sqlite3_exec(db_, "INSERT INTO main.registrations SELECT * FROM source.registrations", nullptr, nullptr, &err) != SQLITE_OK) {
+      const std::string msg = err ? err : sqlite3_errmsg(db_);
+      sqlite3_free(err);
+      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+      throw Error(path_ + ": cannot copy the rows of " + other + ": " + msg);
+    }
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "DETACH DATABASE source", nullptr, nullptr, nullptr);
+    throw;
+  }
+  exec("DETACH DATABASE source");
 }
 
 std::vector<Row> ResultsDb::rows() const {

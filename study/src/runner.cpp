@@ -4,12 +4,14 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <mutex>
 #include <thread>
 
 #include "robicp/error.hpp"
 #include "robicp/outliers/paper_filters.hpp"
 #include "robicp/pipeline/config.hpp"
+#include "robicp/study/cluster/plan_file.hpp"
 #include "robicp/study/progress.hpp"
 #include "robicp/study/results_db.hpp"
 #include "robicp/util/perturbation.hpp"
@@ -60,6 +62,15 @@ Row run_job(const Plan& plan, const Icp& icp, const StudyPair& pair, const Refer
   return r;
 }
 
+// Inside a Slurm task, the CPUs it was given; else every core.
+int default_threads() {
+  if (const char* slurm = std::getenv("SLURM_CPUS_PER_TASK")) {
+    const int n = std::atoi(slurm);
+    if (n > 0) return n;
+  }
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 // Ids of `pair` not yet in the database.
 std::vector<std::int64_t> todo_of(const Plan& plan, int pair, const std::vector<std::int64_t>& done) {
   std::vector<std::int64_t> todo;
@@ -74,14 +85,23 @@ RunSummary run_study(const Plan& plan, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   ResultsDb db(opt.database);
   const std::string text = plan.to_text(), stored = db.meta("plan");
-  if (stored.empty()) db.set_meta("plan", text);
-  else if (stored != text)
-    throw Error(opt.database + ": holds results of another plan; run with the same options or another --db.\nstored plan:\n" + stored);
+  const std::string shard = opt.shard >= 0 ? std::to_string(opt.shard) + "/" + std::to_string(opt.shards) : "all";
+  if (stored.empty()) {
+    db.set_meta("plan", text);
+    db.set_meta("plan_yaml", plan_yaml(PlanFile{plan.options(), opt.shards}));
+    db.set_meta("shard", shard);
+  } else {
+    if (stored != text)
+      throw Error(opt.database + ": holds results of another plan; run with the same options or another --db.\nstored plan:\n" + stored);
+    const std::string stored_shard = db.meta("shard").empty() ? "all" : db.meta("shard");
+    if (stored_shard != shard)
+      throw Error(opt.database + ": holds shard " + stored_shard + " of this plan, not " + shard + "; give each shard its own --db");
+  }
   const std::vector<std::int64_t> done = db.done_ids();
   const std::vector<StudyPair> pairs = plan.resolve_pairs();
   const auto icps = make_icps(plan);
 
-  std::vector<int> selected = opt.pairs;
+  std::vector<int> selected = opt.shard >= 0 ? shard_pairs(plan.pair_count(), opt.shards, opt.shard) : opt.pairs;
   if (selected.empty())
     for (int p = 0; p < plan.pair_count(); ++p) selected.push_back(p);
   RunSummary sum;
@@ -102,7 +122,7 @@ RunSummary run_study(const Plan& plan, const RunOptions& opt) {
 
   g_stop = false;
   auto old_int = std::signal(SIGINT, on_signal), old_term = std::signal(SIGTERM, on_signal);
-  const int threads = opt.threads > 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = opt.threads > 0 ? opt.threads : default_threads();
   Progress bar("study", sum.total, sum.already);
   for (size_t s = 0; s < selected.size() && !g_stop; ++s) {
     if (todo[s].empty()) continue;

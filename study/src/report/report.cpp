@@ -20,12 +20,12 @@ namespace robicp::study::report {
 namespace fs = std::filesystem;
 
 namespace {
-// The rows, or an error naming the file: ResultsDb would create a missing file, so test first.
+// The rows, or an error naming the file (read-only: a report never creates or changes a database).
 std::vector<Row> load(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path + ": no such results database (make one with `robicp study run --db " + path + "`)");
   if (fs::is_directory(path, ec)) throw Error(path + ": is a directory, not a results database");
-  std::vector<Row> rows = ResultsDb(path).rows();
+  std::vector<Row> rows = ResultsDb(path, ResultsDb::Mode::ReadOnly).rows();
   if (rows.empty()) throw Error(path + ": the results database holds no registration (is `robicp study run` still at its start?)");
   return rows;
 }

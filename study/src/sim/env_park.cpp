@@ -103,14 +103,14 @@ World make_park(std::uint64_t seed, int scans) {
                                std::atan2(u.y(), u.x()));
     if (free(lamp)) add_lamp(world.scene, Vec3(lamp.x(), lamp.y(), ground.height(lamp.x(), lamp.y())));
   }
-  for (int placed = 0, tries = 0; placed < 40 && tries < 4000; ++tries) {
-    const Eigen::Vector2d p = uniform_point(rng, -kHalf + 3, kHalf - 3, -kHalf + 3, kHalf - 3);
+  for (int placed = 0, tries = 0; placed < 90 && tries < 8000; ++tries) {  // ETH's park is lined with trees
+    const Eigen::Vector2d p = uniform_point(rng, -kHalf + 8, kHalf - 8, -kHalf + 8, kHalf - 8);
     const bool in_building = p.x() > corner.x() - 5 && p.y() < corner.y() + 5;
     if (distance_to_path(p, path) < 4 || p.norm() < 8 || in_building) continue;
     add_park_tree(world.scene, Vec3(p.x(), p.y(), ground.height(p.x(), p.y())), rng);
     ++placed;
   }
-  for (int placed = 0; placed < 20;) {  // shrubs
+  for (int placed = 0; placed < 60;) {  // shrubs
     const Eigen::Vector2d p = uniform_point(rng, -30, 30, -25, 35);
     if (distance_to_path(p, path) < 2.5 || p.norm() < 6 || (p.x() > corner.x() - 1 && p.y() < corner.y() + 3)) continue;
     world.scene.emplace<Sphere>(Vec3(p.x(), p.y(), ground.height(p.x(), p.y()) - 0.2), rng.uniform(0.5, 1.2));

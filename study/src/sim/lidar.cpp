@@ -1,5 +1,6 @@
 #include "robicp/study/sim/lidar.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -78,6 +79,26 @@ PointCloud scan(const Scene& scene, const Eigen::Isometry3d& pose, const LidarOp
     for (size_t i = 0; i < normals.size(); ++i) cloud.normals.col(static_cast<Index>(i)) = normals[i];
   }
   return cloud;
+}
+
+double visible_fraction(const Scene& scene, const Eigen::Isometry3d& pose, const LidarOptions& o,
+                        const Matrix3Xf& points_world, int stride, double tolerance) {
+  const Eigen::Isometry3d to_sensor = pose.inverse();
+  const double el_min = o.elevation_min_deg * kPi / 180, el_max = o.elevation_max_deg * kPi / 180;
+  Index seen = 0, tested = 0;
+  for (Index k = 0; k < points_world.cols(); k += std::max(1, stride)) {
+    const Eigen::Vector3d p = points_world.col(k).cast<double>();
+    if (!p.allFinite()) continue;
+    ++tested;
+    const Eigen::Vector3d local = to_sensor * p;
+    const double range = local.norm();
+    if (range < o.min_range || range > o.max_range) continue;
+    const double el = std::asin(std::clamp(local.z() / range, -1.0, 1.0));
+    if (el < el_min || el > el_max) continue;
+    const auto hit = scene.cast(Ray{pose.translation(), (p - pose.translation()) / range}, range + tolerance);
+    if (!hit || hit->t >= range - tolerance) ++seen;
+  }
+  return tested > 0 ? static_cast<double>(seen) / static_cast<double>(tested) : 0.0;
 }
 
 }  // namespace robicp::study::sim

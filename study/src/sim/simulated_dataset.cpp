@@ -1,5 +1,9 @@
 #include "robicp/study/sim/simulated_dataset.hpp"
 
+#include <atomic>
+#include <thread>
+#include <vector>
+
 #include "robicp/error.hpp"
 #include "robicp/util/random.hpp"
 
@@ -38,6 +42,27 @@ PointCloud SimulatedDataset::scan(int i) const {
 Eigen::Isometry3d SimulatedDataset::pose(int i) const {
   check_index(i);
   return world_.path[static_cast<size_t>(i)];
+}
+
+const Eigen::MatrixXd& SimulatedDataset::overlap_matrix() const {
+  std::call_once(overlap_once_, [this] {
+    const int n = size();
+    overlap_ = Eigen::MatrixXd::Identity(n, n);
+    std::atomic<int> next{0};
+    auto column = [&] {  // each column (reading) on its own: the result does not depend on the threads
+      for (int c; (c = next++) < n;) {
+        PointCloud reading = scan(c);
+        reading.transform(pose(c));
+        for (int r = 0; r < n; ++r)
+          if (r != c) overlap_(r, c) = sim::visible_fraction(world_.scene, pose(r), options_.lidar, reading.points, 8);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < std::max(1u, std::thread::hardware_concurrency()); ++t) pool.emplace_back(column);
+    column();
+    for (auto& t : pool) t.join();
+  });
+  return overlap_;
 }
 
 std::unique_ptr<SimulatedDataset> make_simulated_dataset(Environment environment, std::uint64_t seed,

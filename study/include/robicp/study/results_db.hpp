@@ -27,8 +27,11 @@ struct Row {
 
 class ResultsDb {
  public:
-  // Opens or creates; throws robicp::Error with the path and SQLite's message (read-only dir, full disk...).
-  explicit ResultsDb(const std::string& path);
+  enum class Mode { ReadWrite, ReadOnly };
+  // Opens or creates (ReadWrite), or opens an existing results database without changing it (ReadOnly:
+  // reports, merges). Throws robicp::Error with the path and SQLite's message (read-only dir, full disk,
+  // not a results database...).
+  explicit ResultsDb(const std::string& path, Mode mode = Mode::ReadWrite);
   ~ResultsDb();
   ResultsDb(const ResultsDb&) = delete;
   ResultsDb& operator=(const ResultsDb&) = delete;
@@ -44,6 +47,9 @@ class ResultsDb {
   void insert(const std::vector<Row>& rows);
   // Every row, by job id.
   std::vector<Row> rows() const;
+  // Copies every row of another results database in one transaction (SQLite ATTACH: no rows in memory).
+  // Throws, adding nothing, if a job id is already here.
+  void copy_rows_from(const std::string& other_path);
   const std::string& path() const { return path_; }
 
  private:

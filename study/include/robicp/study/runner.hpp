@@ -10,10 +10,11 @@ namespace robicp::study {
 
 struct RunOptions {
   std::string database;         // SQLite file; created if missing
-  int threads = 0;              // 0 = all cores
+  int threads = 0;              // 0 = $SLURM_CPUS_PER_TASK inside a Slurm task, else all cores
   bool progress = true;         // progress bar on stderr
   std::int64_t max_jobs = -1;   // stop after this many new registrations (tests); -1 = all
-  std::vector<int> pairs;       // restrict to these pair indices (a shard); empty = all
+  std::vector<int> pairs;       // restrict to these pair indices; empty = all
+  int shard = -1, shards = 1;   // run shard `shard` of `shards` (its pairs; recorded in the database)
   double flush_seconds = 0.5;   // results are committed at least this often
 };
 

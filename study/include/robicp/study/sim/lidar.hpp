@@ -36,4 +36,10 @@ Matrix3Xf ray_directions(const LidarOptions& options, double azimuth_offset = 0)
 // come from `seed` only, so the same (scene, pose, options, seed) always gives the same cloud.
 PointCloud scan(const Scene& scene, const Eigen::Isometry3d& pose, const LidarOptions& options, std::uint64_t seed);
 
+// Fraction of `points_world` (every `stride`-th one) that a scanner at `pose` would see: within its
+// ranges and elevations, and not hidden behind a surface closer than the point by more than `tolerance`.
+// The simulator's ground-truth overlap of two scans' fields of view.
+double visible_fraction(const Scene& scene, const Eigen::Isometry3d& pose, const LidarOptions& options,
+                        const Matrix3Xf& points_world, int stride = 1, double tolerance = 0.25);
+
 }  // namespace robicp::study::sim

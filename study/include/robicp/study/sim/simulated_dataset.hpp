@@ -3,8 +3,10 @@
 // scans cast on demand, each deterministic from (seed, index).
 #include <cstdint>
 #include <memory>
+#include <mutex>
 
 #include "robicp/study/dataset.hpp"
+#include "robicp/study/overlap.hpp"
 #include "robicp/study/sim/environments.hpp"
 #include "robicp/study/sim/lidar.hpp"
 
@@ -19,7 +21,9 @@ struct SimOptions {
   static SimOptions small();
 };
 
-class SimulatedDataset : public Dataset {
+// Its overlap matrix is the ground truth of the simulation: the fraction of the reading's points that the
+// reference scanner sees (in range, in its field of view, not occluded), on every 8th point.
+class SimulatedDataset : public Dataset, public OverlapSource {
  public:
   // Builds the scene and the walk; throws robicp::Error for Environment::Unknown or bad options.
   SimulatedDataset(Environment environment, std::uint64_t seed, SimOptions options = {});
@@ -29,6 +33,7 @@ class SimulatedDataset : public Dataset {
   int size() const override { return static_cast<int>(world_.path.size()); }
   PointCloud scan(int i) const override;          // cast now; thread-safe
   Eigen::Isometry3d pose(int i) const override;   // scanner -> world
+  const Eigen::MatrixXd& overlap_matrix() const override;  // computed on first use; thread-safe
 
   const sim::Scene& scene() const { return world_.scene; }
   const SimOptions& options() const { return options_; }
@@ -40,6 +45,8 @@ class SimulatedDataset : public Dataset {
   std::uint64_t seed_;
   SimOptions options_;
   sim::World world_;
+  mutable std::once_flag overlap_once_;
+  mutable Eigen::MatrixXd overlap_;
 };
 
 std::unique_ptr<SimulatedDataset> make_simulated_dataset(Environment environment, std::uint64_t seed,
