@@ -9,4 +9,6 @@ void add_study_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 // `study slurm|status|merge`, added under `study`.
 void add_cluster_commands(CLI::App& study);
+// `map`, `map-eval`, `map-plot`.
+void add_map_commands(CLI::App& app);
 }  // namespace robicp::cli

@@ -12,6 +12,18 @@ constexpr int kMaxKnn = 64;  // matches per point (TrackedKnn's bound)
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// Centroid of the finite points (zero if none): one NaN must not turn every centred point into NaN.
+Eigen::Vector3d finite_centroid(const Matrix3Xf& points) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Index n = 0;
+  for (Index i = 0; i < points.cols(); ++i) {
+    if (!points.col(i).allFinite()) continue;
+    sum += points.col(i).cast<double>();
+    ++n;
+  }
+  return n > 0 ? Eigen::Vector3d(sum / static_cast<double>(n)) : Eigen::Vector3d::Zero();
+}
+
 void run_filters(const std::vector<std::shared_ptr<const DataFilter>>& filters, PointCloud& cloud,
                  std::uint64_t seed) {
   Rng rng(seed);
@@ -93,17 +105,24 @@ Icp::Icp(Pipeline pipeline) : pipeline_(std::move(pipeline)) {
 }
 
 std::shared_ptr<const Reference> Icp::prepare_reference(PointCloud cloud, std::uint64_t seed) const {
-  auto ref = std::make_shared<Reference>();
-  auto t0 = Clock::now();
+  const auto t0 = Clock::now();
   run_filters(pipeline_.reference_filters, cloud, seed);
+  const double filter_seconds = since(t0);
+  auto ref = std::const_pointer_cast<Reference>(index_reference(std::move(cloud)));
+  ref->filter_seconds = filter_seconds;
+  return ref;
+}
+
+std::shared_ptr<const Reference> Icp::index_reference(PointCloud cloud) const {
   if (cloud.empty()) throw Error("the reference is empty after its data filters");
   if ((pipeline_.minimizer->needs_reference_normals() || needs_point_to_plane_) && !cloud.has_normals())
     throw Error(pipeline_.minimizer->name() +
                 " needs reference normals: add SurfaceNormalDataPointsFilter to referenceDataPointsFilters");
-  ref->origin = cloud.points.cast<double>().rowwise().mean();
-  cloud.points.colwise() -= ref->origin.cast<float>();
-  ref->filter_seconds = since(t0);
-  t0 = Clock::now();
+  auto ref = std::make_shared<Reference>();
+  ref->origin = finite_centroid(cloud.points);
+  // Subtracted in double: a float origin far from zero would be off by up to its ulp (6 cm at 1e6 m).
+  cloud.points = (cloud.points.cast<double>().colwise() - ref->origin).cast<float>();
+  const auto t0 = Clock::now();
   ref->tree = std::make_unique<KdTree>(cloud.points, pipeline_.matcher.leaf_size);
   ref->kdtree_seconds = since(t0);
   ref->cloud = std::move(cloud);
@@ -129,7 +148,10 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
   }
   const int k = pipeline_.matcher.knn;
   const Eigen::Isometry3d centre(Eigen::Translation3d(ref.origin));
-  Eigen::Isometry3d T = centre.inverse() * initial;  // estimate in the centred reference frame
+  // The reading is centred on the same origin (in double) and T maps centred reading to centred reference, so
+  // float rotations act on small coordinates and the checkers see the motion at the clouds, not at a far origin.
+  const Matrix3Xf local = (reading.points.cast<double>().colwise() - ref.origin).cast<float>();
+  Eigen::Isometry3d T = centre.inverse() * initial * centre;
 
   Workspace ws;
   const size_t n = static_cast<size_t>(reading.size());
@@ -145,7 +167,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     auto t0 = Clock::now();
     const Eigen::Matrix3f R = T.linear().cast<float>();
     const Eigen::Vector3f t = T.translation().cast<float>();
-    ws.moved.noalias() = R * reading.points;
+    ws.moved.noalias() = R * local;
     ws.moved.colwise() += t;
     match(knn, ws);
     r.knn_searches += knn.searched();
@@ -212,7 +234,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     if (!r.degenerate || s == CheckStatus::Failed) r.message = why;
     break;
   }
-  r.transform = centre * T;
+  r.transform = centre * T * centre.inverse();
   r.times.total = since(t_start);
   return r;
 }

@@ -71,6 +71,8 @@ class Icp {
   // Stage 1 on the reference, then the kd-tree. Throws robicp::Error if the minimizer needs normals that
   // the reference filters do not produce, or the filtered reference is empty.
   std::shared_ptr<const Reference> prepare_reference(PointCloud reference, std::uint64_t seed = 1) const;
+  // The kd-tree of a reference that is already filtered (e.g. a map whose points carry their normals).
+  std::shared_ptr<const Reference> index_reference(PointCloud filtered_reference) const;
   // Stage 1 on the reading.
   PointCloud filter_reading(PointCloud reading, std::uint64_t seed = 2, double* seconds = nullptr) const;
   // Registers a filtered reading onto a prepared reference from `initial` (reading -> reference).

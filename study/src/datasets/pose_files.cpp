@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 
 #include "rigid.hpp"
+#include "robicp/error.hpp"
 #include "text_table.hpp"
 
 namespace robicp::study {
@@ -104,6 +106,19 @@ std::vector<PoseEntry> read_poses(const std::string& path, PoseFormat format) {
     default:
       return read_csv_poses(path);
   }
+}
+
+void write_tum_poses(const std::string& path, const std::vector<PoseEntry>& poses) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw robicp::FileError(path, "", "cannot write the trajectory");
+  std::fprintf(f, "# timestamp tx ty tz qx qy qz qw\n");
+  for (const PoseEntry& e : poses) {
+    const Eigen::Quaterniond q(e.pose.linear());
+    const Eigen::Vector3d t = e.pose.translation();
+    std::fprintf(f, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", e.timestamp, t.x(), t.y(), t.z(), q.x(), q.y(),
+                 q.z(), q.w());
+  }
+  if (std::fclose(f) != 0) throw robicp::FileError(path, "", "cannot write the trajectory (disk full?)");
 }
 
 }  // namespace robicp::study

@@ -20,13 +20,26 @@ SimOptions SimOptions::small() {
   return o;
 }
 
+SimOptions SimOptions::route() {
+  SimOptions o;
+  o.scans = 360;
+  return o;
+}
+
 SimulatedDataset::SimulatedDataset(Environment environment, std::uint64_t seed, SimOptions options)
-    : environment_(environment), seed_(seed), options_(options) {
+    : environment_(environment), name_(std::string("sim-") + to_string(environment)), seed_(seed), options_(options) {
   validate(options_.lidar);
   world_ = sim::make_world(environment, seed, options_.scans);
 }
 
-std::string SimulatedDataset::name() const { return std::string("sim-") + to_string(environment_); }
+SimulatedDataset::SimulatedDataset(sim::World world, std::string name, Environment environment, std::uint64_t seed,
+                                   SimOptions options)
+    : environment_(environment), name_(std::move(name)), seed_(seed), options_(options), world_(std::move(world)) {
+  validate(options_.lidar);
+  if (world_.path.empty()) throw Error(name_ + ": a world needs at least one scan pose");
+}
+
+std::string SimulatedDataset::name() const { return name_; }
 
 void SimulatedDataset::check_index(int i) const {
   if (i < 0 || i >= size())
@@ -68,6 +81,11 @@ const Eigen::MatrixXd& SimulatedDataset::overlap_matrix() const {
 std::unique_ptr<SimulatedDataset> make_simulated_dataset(Environment environment, std::uint64_t seed,
                                                          SimOptions options) {
   return std::make_unique<SimulatedDataset>(environment, seed, options);
+}
+
+std::unique_ptr<SimulatedDataset> make_route_dataset(std::uint64_t seed, SimOptions options) {
+  return std::make_unique<SimulatedDataset>(sim::make_route(seed, options.scans), "sim-route", Environment::Unknown,
+                                            seed, options);
 }
 
 }  // namespace robicp::study

@@ -26,4 +26,8 @@ std::vector<PoseEntry> read_kitti_poses(const std::string& path);
 std::vector<PoseEntry> read_csv_poses(const std::string& path);
 std::vector<PoseEntry> read_poses(const std::string& path, PoseFormat format = PoseFormat::Auto);
 
+// TUM trajectory (timestamp tx ty tz qx qy qz qw, 17 significant digits: reads back to the same doubles up to
+// the quaternion's rounding). Throws FileError if the file cannot be written.
+void write_tum_poses(const std::string& path, const std::vector<PoseEntry>& poses);
+
 }  // namespace robicp::study

@@ -23,6 +23,9 @@ World make_building(std::uint64_t seed, int scans);
 World make_park(std::uint64_t seed, int scans);
 // Unstructured: a forest of dense trunks with branches and foliage on uneven ground (~Wood Summer).
 World make_forest(std::uint64_t seed, int scans);
+// The indoor-outdoor route of the paper's mapping test: a corridor opening onto a park, a loop through
+// it and back, start and end at the same place (~160 m). `scans` poses evenly spaced along it.
+World make_route(std::uint64_t seed, int scans);
 // Dispatches on the type; throws robicp::Error for Environment::Unknown or scans < 1.
 World make_world(Environment environment, std::uint64_t seed, int scans);
 

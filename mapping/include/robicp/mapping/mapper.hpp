@@ -1,0 +1,63 @@
+#pragma once
+// Scan-to-map ICP mapping (lidar odometry with a local map), the paper's indoor-outdoor test: each scan is
+// registered to the moving-window map from a prior (constant velocity, or odometry), then added to it.
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robicp/mapping/local_map.hpp"
+#include "robicp/pipeline/icp.hpp"
+
+namespace robicp::mapping {
+
+struct MapperOptions {
+  WindowOptions window;
+  // A registration that moves the scan farther than this from its prior is rejected (kept at the prior, not
+  // added to the map): a diverged ICP must not poison the map.
+  double max_correction_m = 2.0, max_correction_deg = 30;
+  // The constant-velocity prior repeats at most this motion per scan, so a bad registration cannot make
+  // the next prior run away.
+  double max_speed_m = 2.0;
+  std::uint64_t seed = 1;
+};
+
+// What happened to one scan.
+struct ScanRecord {
+  int index = 0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();   // scanner -> world, after registration
+  Eigen::Isometry3d prior = Eigen::Isometry3d::Identity();  // where the prior put it
+  int iterations = 0;
+  std::string status;        // converged, max-iterations, failed, rejected (moved too far), first
+  bool degenerate = false;
+  std::string message;       // the registration's (why it failed, what was degenerate)
+  double seconds = 0;        // filtering + map indexing + registration + insertion
+  Index reading_points = 0, map_points = 0;  // map size when the scan was registered
+};
+
+class Mapper {
+ public:
+  // The pipeline's reading filters prepare each scan for registration; if they give normals, that same cloud
+  // goes into the map, else the reference filters (which must give normals) prepare it for the map.
+  Mapper(Pipeline pipeline, MapperOptions options);
+
+  // Registers `scan` (sensor frame) to the map from `prior` (scanner -> world), adds it to the map. The
+  // first scan is placed at `prior`. A failed registration keeps the prior and is not added to the map.
+  const ScanRecord& add(const PointCloud& scan, const Eigen::Isometry3d& prior);
+  // The constant-velocity prior for the next scan: the last motion repeated.
+  Eigen::Isometry3d predict() const;
+  // The prior from odometry: the last pose moved by the odometry's motion from scan i-1 to scan i.
+  Eigen::Isometry3d predict(const Eigen::Isometry3d& odometry_previous, const Eigen::Isometry3d& odometry_current) const;
+
+  const std::vector<ScanRecord>& records() const { return records_; }
+  const LocalMap& map() const { return map_; }
+
+ private:
+  Icp icp_;
+  MapperOptions options_;
+  LocalMap map_;
+  std::vector<ScanRecord> records_;
+};
+
+}  // namespace robicp::mapping
