@@ -1,0 +1,21 @@
+# bench/peers: robicp vs Open3D vs PCL (ROBICP_BUILD_PEERS). Debian 12: libopen3d-dev 0.16, libpcl-dev 1.13.
+find_package(Open3D REQUIRED)
+# Debian's PCLConfig loads VTK (features -> 2d -> vtk), whose VTK::mpi target links MPI::MPI_C without
+# finding MPI: define it first (we use no VTK; Debian bug workaround).
+if(NOT TARGET MPI::MPI_C)
+  find_package(MPI QUIET COMPONENTS C)
+  if(NOT TARGET MPI::MPI_C)
+    add_library(MPI::MPI_C INTERFACE IMPORTED)
+  endif()
+endif()
+find_package(PCL 1.10 REQUIRED COMPONENTS common kdtree search features registration)
+find_package(OpenMP REQUIRED)
+if(NOT TARGET robicp_study)
+  message(FATAL_ERROR "ROBICP_BUILD_PEERS needs the robicp_study library (study/src)")
+endif()
+
+add_executable(peers main.cpp table.cpp pairs.cpp robicp_runner.cpp open3d_runner.cpp pcl_runner.cpp)
+target_link_libraries(peers PRIVATE robicp robicp_study Open3D::Open3D ${PCL_LIBRARIES} OpenMP::OpenMP_CXX)
+target_include_directories(peers SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(peers PRIVATE ${PCL_DEFINITIONS} ROBICP_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+target_compile_options(peers PRIVATE -Wall -Wextra)

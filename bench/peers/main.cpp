@@ -1,0 +1,141 @@
+// bench/peers: robicp, Open3D and PCL side by side on the same pairs, starts and clouds, on one thread.
+// For each pair: robicp's reference filters once (the peers get the filtered reference and compute their
+// own normals, knn 20); for each start: robicp's reading filters once (the peers get that filtered reading),
+// then every method from the same perturbed start, interleaved so load changes affect all alike.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "peers.hpp"
+#include "robicp/util/perturbation.hpp"
+#include "robicp/util/random.hpp"
+#include "table.hpp"
+
+namespace {
+
+struct Options {
+  int starts = 32, pairs = 2;
+  std::string out = "peers-out", data = ROBICP_DATA_DIR;
+  std::uint64_t seed = 1;
+  double max_correspondence = 1.5;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (!v) throw std::runtime_error("missing value after " + a);
+    if (a == "--starts") o.starts = std::atoi(v);
+    else if (a == "--pairs") o.pairs = std::atoi(v);
+    else if (a == "--out") o.out = v;
+    else if (a == "--data") o.data = v;
+    else if (a == "--seed") o.seed = std::strtoull(v, nullptr, 10);
+    else if (a == "--max-corr") o.max_correspondence = std::atof(v);
+    else throw std::runtime_error("unknown option " + a +
+                                  " (--starts N --pairs K --out DIR --data DIR --seed S --max-corr M)");
+    ++i;
+  }
+  return o;
+}
+
+// A table row: a library's method, grouped by family with robicp first.
+struct Slot {
+  int library;  // 0 robicp, 1.. peers
+  size_t method;
+};
+
+std::vector<Slot> slots(const peers::RobicpRunner& r, const std::vector<std::unique_ptr<peers::Peer>>& ps,
+                        std::vector<peers::Method>& methods) {
+  std::vector<Slot> out;
+  for (size_t i = 0; i < r.methods().size(); ++i) {
+    out.push_back({0, i});
+    methods.push_back(r.methods()[i]);
+    for (size_t p = 0; p < ps.size(); ++p)
+      for (size_t j = 0; j < ps[p]->methods().size(); ++j)
+        if (ps[p]->methods()[j].family == r.methods()[i].family) {
+          out.push_back({static_cast<int>(p) + 1, j});
+          methods.push_back(ps[p]->methods()[j]);
+        }
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  setenv("OMP_NUM_THREADS", "1", 1);  // Open3D parallelises normals and correspondence search with OpenMP
+  omp_set_num_threads(1);
+  const Options o = parse(argc, argv);
+  peers::PeerSettings settings;
+  settings.max_correspondence = o.max_correspondence;
+  peers::RobicpRunner robicp;
+  std::vector<std::unique_ptr<peers::Peer>> peer_list;
+  peer_list.push_back(peers::make_open3d_peer(settings));
+  peer_list.push_back(peers::make_pcl_peer(settings));
+  std::vector<peers::Method> methods;
+  const std::vector<Slot> table = slots(robicp, peer_list, methods);
+
+  std::filesystem::create_directories(o.out);
+  std::ofstream raw(o.out + "/registrations.csv");
+  raw << "type,pair,start,family,library,dt_m,dtheta_rad,seconds,robicp_filter_seconds\n";
+  std::map<std::string, std::vector<peers::Record>> by_type;
+  std::vector<std::string> type_order;
+  const auto t_begin = std::chrono::steady_clock::now();
+  const std::vector<peers::Pair> pairs = peers::make_pairs(o.data, o.pairs, o.seed);
+  for (size_t p = 0; p < pairs.size(); ++p) {
+    const peers::Pair& pair = pairs[p];
+    if (!by_type.count(pair.type)) type_order.push_back(pair.type);
+    auto& records = by_type[pair.type];
+    const std::uint64_t pseed = robicp::derive_seed(o.seed, 1000 + p);
+    const robicp::Matrix3Xf ref = robicp.set_reference(pair.reference, robicp::derive_seed(pseed, 1));
+    for (auto& peer : peer_list) peer->set_reference(ref);
+    std::fprintf(stderr, "%s %s: overlap %.2f, reference %ld points\n", pair.type.c_str(), pair.name.c_str(),
+                 pair.overlap, static_cast<long>(ref.cols()));
+    for (int s = 0; s < o.starts; ++s) {
+      const Eigen::Isometry3d initial =
+          pair.truth * robicp::random_perturbation(robicp::derive_seed(pseed, 10 + static_cast<std::uint64_t>(s)));
+      double filter_seconds = 0;
+      const robicp::PointCloud reading =
+          robicp.filter_reading(pair.reading, robicp::derive_seed(pseed, 100000 + static_cast<std::uint64_t>(s)),
+                                &filter_seconds);
+      for (size_t row = 0; row < table.size(); ++row) {
+        const Slot& sl = table[row];
+        const peers::Outcome out = sl.library == 0 ? robicp.align(sl.method, reading, initial)
+                                                   : peer_list[sl.library - 1]->align(sl.method, reading.points, initial);
+        peers::Record r{row, robicp::translation_error(pair.truth, out.transform),
+                        robicp::rotation_error(pair.truth, out.transform), out.seconds,
+                        sl.library == 0 ? filter_seconds : 0.0};
+        records.push_back(r);
+        raw << pair.type << ",\"" << pair.name << "\"," << s << ",\"" << methods[row].family << "\","
+            << methods[row].library << "," << r.dt << "," << r.dtheta << "," << r.seconds << ","
+            << r.filter_seconds << "\n";
+      }
+    }
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
+    std::fprintf(stderr, "  done pair %zu/%zu, %.0f s elapsed\n", p + 1, pairs.size(), el);
+  }
+
+  std::string notes = "\nNot matched exactly:\n";
+  for (auto& peer : peer_list)
+    for (const std::string& n : peer->unmatched()) notes += "- " + n + "\n";
+  std::string all;
+  for (const std::string& type : type_order) {
+    const std::vector<peers::Row> rows = peers::summarise(methods, by_type[type]);
+    const std::string md = peers::markdown(type, rows);
+    std::ofstream(o.out + "/" + type + ".md") << md << notes;
+    std::ofstream(o.out + "/" + type + ".csv") << peers::csv(rows);
+    all += md + "\n";
+  }
+  std::cout << all << notes;
+  return 0;
+} catch (const std::exception& e) {
+  std::cerr << "peers: " << e.what() << "\n";
+  return 1;
+}

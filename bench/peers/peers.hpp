@@ -1,0 +1,77 @@
+#pragma once
+// Side-by-side benchmark of robicp, Open3D and PCL: the shared types of the program and its peer adapters.
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "robicp/cloud.hpp"
+
+namespace peers {
+
+// One registration method: a library with one outlier treatment, grouped by the paper's filter family.
+struct Method {
+  std::string family;    // "L2", "Cauchy", "Trim", ...: rows of one family are compared with each other
+  std::string library;   // "robicp", "open3d", "pcl"
+  std::string settings;  // what it is exactly, e.g. "CauchyLoss k=0.20, max corr 1.5 m"
+};
+
+struct Outcome {
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();  // reading -> reference
+  double seconds = 0;                                           // the registration call only
+};
+
+// Settings every peer shares (chosen once, documented in docs/peers.md).
+struct PeerSettings {
+  int normals_knn = 20;                 // the paper's SurfaceNormal knn
+  int max_iterations = 40;              // the paper's Counter
+  double max_correspondence = 1.5;      // m; robicp's KDTreeMatcher has none (infinite)
+  double min_diff_translation = 1e-3;   // m, the paper's Differential
+  double min_diff_rotation = 1e-3;      // rad
+};
+
+// A peer library: its methods, a reference prepared once per pair (normals, kd-tree; not timed), and one
+// timed registration of a filtered reading from an initial guess.
+class Peer {
+ public:
+  virtual ~Peer() = default;
+  virtual const std::vector<Method>& methods() const = 0;
+  virtual void set_reference(const robicp::Matrix3Xf& reference) = 0;
+  virtual Outcome align(size_t method, const robicp::Matrix3Xf& reading, const Eigen::Isometry3d& initial) = 0;
+  // What differs from robicp's pipeline, one line each (printed and written to the tables).
+  virtual std::vector<std::string> unmatched() const = 0;
+};
+
+std::unique_ptr<Peer> make_open3d_peer(const PeerSettings& settings);
+std::unique_ptr<Peer> make_pcl_peer(const PeerSettings& settings);
+
+// robicp: the paper's pipeline (default_pipeline) with each outlier filter of Table III.
+class RobicpRunner {
+ public:
+  RobicpRunner();
+  ~RobicpRunner();
+  const std::vector<Method>& methods() const { return methods_; }
+  // Runs the reference filters once; returns the filtered reference points (reference frame) for the peers.
+  robicp::Matrix3Xf set_reference(const robicp::PointCloud& reference, std::uint64_t seed);
+  // The reading filters (SurfaceNormal + MaxDensity + RandomSampling 0.75); `seconds` gets their time.
+  robicp::PointCloud filter_reading(const robicp::PointCloud& reading, std::uint64_t seed, double* seconds) const;
+  Outcome align(size_t method, const robicp::PointCloud& filtered_reading, const Eigen::Isometry3d& initial) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<Method> methods_;
+};
+
+// A registration pair with ground truth, in a pair type ("derived", "sim-structured", ...).
+struct Pair {
+  std::string type, name;
+  robicp::PointCloud reference, reading;                    // raw, each in its own frame
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();  // reading -> reference
+  double overlap = 0;
+};
+
+// Derived pairs from the libpointmatcher sample scans, and pairs from the three simulated environments.
+std::vector<Pair> make_pairs(const std::string& data_dir, int pairs_per_type, std::uint64_t seed);
+
+}  // namespace peers

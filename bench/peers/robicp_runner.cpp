@@ -1,0 +1,68 @@
+// robicp with the paper's pipeline (Table II) and each outlier filter at its Table III "All" parameter,
+// built exactly as study/src/runner.cpp make_icps does.
+#include <chrono>
+
+#include "peers.hpp"
+#include "robicp/outliers/paper_filters.hpp"
+#include "robicp/pipeline/config.hpp"
+
+namespace peers {
+
+using robicp::Icp;
+
+struct RobicpRunner::Impl {
+  std::vector<std::unique_ptr<Icp>> icps;  // one per method, same pipeline apart from the outlier filter
+  std::shared_ptr<const robicp::Reference> reference;
+};
+
+namespace {
+// (family, Table III name, "All" parameter). Median (trim 0.5) is not in Table III: it matches PCL's
+// median-distance rejector.
+struct PaperChoice {
+  const char* family;
+  const char* name;
+  double parameter;
+};
+const PaperChoice kChoices[] = {
+    {"L2", "L2", 1.0},          {"L1", "L1", 1.0},           {"Huber", "Huber MAD", 0.33},
+    {"Cauchy", "Cauchy", 0.20}, {"GM", "GM MAD", 4.52},      {"Tukey", "Tukey MAD", 3.18},
+    {"Max. Dist.", "Max. Dist.", 0.40}, {"Trim", "Trim", 0.68}, {"Var. Trim.", "Var. Trim.", 1.91},
+    {"Median", "Median", 1.0},
+};
+}  // namespace
+
+RobicpRunner::RobicpRunner() : impl_(std::make_unique<Impl>()) {
+  const robicp::Pipeline base = robicp::default_pipeline();
+  for (const PaperChoice& c : kChoices) {
+    const robicp::PaperFilter f = robicp::paper_filter(c.name, c.parameter);
+    robicp::Pipeline p = base;
+    p.outlier_filters = {robicp::registries().outlier_filters.create(f.module, f.params)};
+    impl_->icps.push_back(std::make_unique<Icp>(std::move(p)));
+    std::string settings = c.name;
+    if (!f.parameter.empty()) settings += " " + f.parameter + "=" + f.params.at(f.parameter);
+    methods_.push_back({c.family, "robicp", settings + ", knn 3, point-to-plane"});
+  }
+}
+
+RobicpRunner::~RobicpRunner() = default;
+
+robicp::Matrix3Xf RobicpRunner::set_reference(const robicp::PointCloud& reference, std::uint64_t seed) {
+  impl_->reference = impl_->icps[0]->prepare_reference(reference, seed);  // same reference filters for all
+  const robicp::Reference& r = *impl_->reference;
+  return r.cloud.points.colwise() + r.origin.cast<float>();  // undo the centring
+}
+
+robicp::PointCloud RobicpRunner::filter_reading(const robicp::PointCloud& reading, std::uint64_t seed,
+                                                double* seconds) const {
+  return impl_->icps[0]->filter_reading(reading, seed, seconds);
+}
+
+Outcome RobicpRunner::align(size_t method, const robicp::PointCloud& filtered_reading,
+                            const Eigen::Isometry3d& initial) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  const robicp::Result r = impl_->icps.at(method)->align(filtered_reading, *impl_->reference, initial);
+  const auto t1 = std::chrono::steady_clock::now();
+  return {r.transform, std::chrono::duration<double>(t1 - t0).count()};
+}
+
+}  // namespace peers

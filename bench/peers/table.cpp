@@ -1,0 +1,95 @@
+// Statistics of one pair type's records, and the table in Markdown and CSV.
+#include "table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace peers {
+
+namespace {
+constexpr double kFailMetres = 0.5, kFailDegrees = 10.0, kDeg = 180.0 / M_PI;
+
+// Linear interpolation between order statistics; q in [0, 1].
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(pos)), hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+Row summarise_one(const Method& m, const std::vector<Record>& mine) {
+  std::vector<double> t, r, ms, msf;
+  size_t failures = 0;
+  for (const Record& x : mine) {
+    t.push_back(x.dt * 1000);
+    r.push_back(x.dtheta * kDeg);
+    ms.push_back(x.seconds * 1000);
+    msf.push_back((x.seconds + x.filter_seconds) * 1000);
+    failures += x.dt > kFailMetres || x.dtheta * kDeg > kFailDegrees;
+  }
+  Row row{m, quantile(t, 0.5), quantile(t, 0.9), quantile(r, 0.5), quantile(r, 0.9),
+          mine.empty() ? NAN : static_cast<double>(failures) / static_cast<double>(mine.size()),
+          quantile(ms, 0.5), quantile(msf, 0.5), 0, 0, mine.size()};
+  return row;
+}
+
+std::string num(double v, const char* format) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+}  // namespace
+
+std::vector<Row> summarise(const std::vector<Method>& methods, const std::vector<Record>& records) {
+  std::vector<Row> rows;
+  for (size_t i = 0; i < methods.size(); ++i) {
+    std::vector<Record> mine;
+    for (const Record& r : records)
+      if (r.row == i) mine.push_back(r);
+    rows.push_back(summarise_one(methods[i], mine));
+  }
+  for (Row& row : rows)  // ratios against robicp's row of the same family
+    for (const Row& base : rows)
+      if (row.method.library != "robicp" && base.method.library == "robicp" &&
+          base.method.family == row.method.family) {
+        row.ratio = row.ms / base.ms;
+        row.ratio_with_filter = row.ms / base.ms_with_filter;
+      }
+  return rows;
+}
+
+std::string markdown(const std::string& title, const std::vector<Row>& rows) {
+  std::string out = "### " + title + "\n\n";
+  out += "| family | library | settings | n | t med (mm) | t p90 (mm) | r med (deg) | r p90 (deg) | fail % "
+         "| ms med | ms med +filter | x robicp | x robicp+filter |\n";
+  out += "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  char buf[512];
+  for (const Row& r : rows) {
+    const bool base = r.method.library == "robicp";
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %zu | %.1f | %.1f | %.2f | %.2f | %.1f | %.1f | %s | %s | %s |\n",
+                  r.method.family.c_str(), r.method.library.c_str(), r.method.settings.c_str(), r.n, r.t_median,
+                  r.t_p90, r.r_median, r.r_p90, 100 * r.failure_rate, r.ms,
+                  base ? num(r.ms_with_filter, "%.1f").c_str() : "-", base ? "1" : num(r.ratio, "%.2f").c_str(),
+                  base ? "1" : num(r.ratio_with_filter, "%.2f").c_str());
+    out += buf;
+  }
+  return out;
+}
+
+std::string csv(const std::vector<Row>& rows) {
+  std::string out = "family,library,settings,n,t_median_mm,t_p90_mm,r_median_deg,r_p90_deg,failure_rate,"
+                    "ms_median,ms_median_with_robicp_filter,ratio_to_robicp,ratio_to_robicp_with_filter\n";
+  char buf[512];
+  for (const Row& r : rows) {
+    std::snprintf(buf, sizeof buf, "%s,%s,\"%s\",%zu,%.3f,%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f\n",
+                  r.method.family.c_str(), r.method.library.c_str(), r.method.settings.c_str(), r.n, r.t_median,
+                  r.t_p90, r.r_median, r.r_p90, r.failure_rate, r.ms,
+                  r.method.library == "robicp" ? r.ms_with_filter : r.ms, r.ratio, r.ratio_with_filter);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace peers

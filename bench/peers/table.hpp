@@ -1,0 +1,30 @@
+#pragma once
+// Per-registration records and the summary table of one pair type (Markdown and CSV).
+#include <string>
+#include <vector>
+
+#include "peers.hpp"
+
+namespace peers {
+
+struct Record {
+  size_t row = 0;                   // index into the table's method rows
+  double dt = 0, dtheta = 0;        // translation (m) and rotation (rad) error against the truth
+  double seconds = 0;               // the registration call
+  double filter_seconds = 0;        // robicp only: its reading filters for this start
+};
+
+struct Row {
+  Method method;
+  double t_median = 0, t_p90 = 0, r_median = 0, r_p90 = 0;  // mm, degrees
+  double failure_rate = 0;                                  // error > 0.5 m or > 10 degrees
+  double ms = 0, ms_with_filter = 0;                        // medians
+  double ratio = 0, ratio_with_filter = 0;                  // this / robicp (same family), 0 for robicp
+  size_t n = 0;
+};
+
+std::vector<Row> summarise(const std::vector<Method>& methods, const std::vector<Record>& records);
+std::string markdown(const std::string& title, const std::vector<Row>& rows);
+std::string csv(const std::vector<Row>& rows);
+
+}  // namespace peers
