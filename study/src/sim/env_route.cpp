@@ -38,17 +38,18 @@ void add_tree(Scene& s, const Vec3& foot, Rng& rng) {
   s.emplace<Sphere>(foot + Vec3(0, 0, h + 0.7 * size), size);
 }
 
-// The park east of the facade: trees, shrubs, benches and lamp posts around the loop.
-void add_park(Scene& s, const std::vector<Eigen::Vector2d>& loop, Rng& rng) {
+// The park east of the facade: trees, shrubs, benches and lamp posts along the loop (its straight legs),
+// everything clear of the path actually walked.
+void add_park(Scene& s, const std::vector<Eigen::Vector2d>& loop, const std::vector<Eigen::Vector2d>& walked, Rng& rng) {
   for (int placed = 0, tries = 0; placed < 70 && tries < 6000; ++tries) {
     const Eigen::Vector2d p = uniform_point(rng, kCorridorEnd + 3, 95, -30, 30);
-    if (distance_to_path(p, loop) < 3.5) continue;
+    if (distance_to_path(p, walked) < 3.5) continue;
     add_tree(s, Vec3(p.x(), p.y(), 0), rng);
     ++placed;
   }
   for (int placed = 0, tries = 0; placed < 40 && tries < 4000; ++tries) {
     const Eigen::Vector2d p = uniform_point(rng, kCorridorEnd + 2, 90, -28, 28);
-    if (distance_to_path(p, loop) < 2.0) continue;
+    if (distance_to_path(p, walked) < 2.0) continue;
     s.emplace<Sphere>(Vec3(p.x(), p.y(), -0.2), rng.uniform(0.5, 1.1));
     ++placed;
   }
@@ -58,6 +59,7 @@ void add_park(Scene& s, const std::vector<Eigen::Vector2d>& loop, Rng& rng) {
     for (double t = 3; t < (loop[i + 1] - a).norm() - 2; t += 7)
       for (double sgn : {-1.0, 1.0}) {
         const Eigen::Vector2d q = a + t * u + sgn * rng.uniform(2.2, 3.0) * side;
+        if (distance_to_path(q, walked) < 1.5) continue;
         s.add(std::make_unique<Frustum>(Frustum::cylinder(Vec3(q.x(), q.y(), 0), Vec3(q.x(), q.y(), 3.5), 0.08)));
       }
   }
@@ -65,8 +67,8 @@ void add_park(Scene& s, const std::vector<Eigen::Vector2d>& loop, Rng& rng) {
   for (size_t i = 1; i + 1 < loop.size(); ++i) {  // a bench and a lamp post beside each leg of the loop
     const Eigen::Vector2d u = (loop[i + 1] - loop[i]).normalized(), right(u.y(), -u.x());
     const Eigen::Vector2d bench = 0.5 * (loop[i] + loop[i + 1]) + 2.0 * right, lamp = loop[i] - 1.6 * right;
-    if (bench.x() > kCorridorEnd + 1.5) add_bench(s, Vec3(bench.x(), bench.y(), 0), std::atan2(u.y(), u.x()));
-    if (lamp.x() > kCorridorEnd + 1.5) {
+    if (distance_to_path(bench, walked) > 1.5) add_bench(s, Vec3(bench.x(), bench.y(), 0), std::atan2(u.y(), u.x()));
+    if (distance_to_path(lamp, walked) > 1.2) {
       s.add(std::make_unique<Frustum>(Frustum::cylinder(Vec3(lamp.x(), lamp.y(), 0), Vec3(lamp.x(), lamp.y(), 4), 0.06)));
       s.emplace<Sphere>(Vec3(lamp.x(), lamp.y(), 4.15), 0.2);
     }
@@ -96,14 +98,15 @@ World make_route(std::uint64_t seed, int scans) {
   // Out along the corridor, a loop through the park, and back in: start and end at the same place.
   const std::vector<Eigen::Vector2d> out = {{2, 0}, {kCorridorEnd, 0}, {kCorridorEnd + 8, 0}};
   const std::vector<Eigen::Vector2d> loop = {{kCorridorEnd + 8, 0}, {60, -14}, {78, -4}, {74, 14}, {56, 12}, {kCorridorEnd + 8, 0}};
-  add_corridor(world.scene, rng);
-  add_park(world.scene, loop, rng);
-  world.scene.build();
   std::vector<Eigen::Vector2d> route = out;
   route.insert(route.end(), loop.begin() + 1, loop.end());
   route.push_back({kCorridorEnd, 0});
   route.push_back({2, 0.001});  // back to the start (off by a hair: the walk needs a direction there)
-  world.path = walk(rounded(route, 4), scans, 0.6, [](double, double) { return 0.0; }, 0.02, 0.01, rng);
+  route = rounded(route, 4);    // the path walked: trees and shrubs keep clear of it, not of the corners
+  add_corridor(world.scene, rng);
+  add_park(world.scene, loop, route, rng);
+  world.scene.build();
+  world.path = walk(route, scans, 0.6, [](double, double) { return 0.0; }, 0.02, 0.01, rng);
   return world;
 }
 
