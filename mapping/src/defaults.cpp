@@ -23,7 +23,7 @@ const std::string& default_mapping_config_yaml() {
     if (begin == std::string::npos || end == std::string::npos) throw Error("default mapping config: no filter lists");
     text.replace(begin, end - begin,
                  "readingDataPointsFilters:\n"
-                 "  - RandomSamplingDataPointsFilter: {prob: 0.5}\n"
+                 "  - RandomSamplingDataPointsFilter: {prob: 0.3}\n"
                  "  - SurfaceNormalDataPointsFilter: {knn: 20, keepNormals: 1, keepDensities: 1}\n"
                  "  - MaxDensityDataPointsFilter: {maxDensity: 10000}\n");
     replace(text, "KDTreeMatcher: {knn: 3}", "KDTreeMatcher: {knn: 3, maxDist: 0.5}");
