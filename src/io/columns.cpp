@@ -112,10 +112,12 @@ CloudBuilder::CloudBuilder(const std::vector<std::string>& names, const std::str
 void CloudBuilder::allocate(Index n) {
   allocated_ = n;
   cloud_.points.resize(3, n);
-  if (!has_z_) cloud_.points.row(2).setZero();
   if (has_normals_) cloud_.normals.resize(3, n);
   for (const auto& [name, rows] : descriptors_) cloud_.descriptors[name].resize(rows, n);
   targets_.assign(plan_.size(), Target{nullptr, 0});
+  // Empty matrices have no storage: offsetting their null data (row(), data() + row) is undefined.
+  if (n == 0) return;
+  if (!has_z_) cloud_.points.row(2).setZero();
   for (std::size_t c = 0; c < plan_.size(); ++c) {
     const Plan& p = plan_[c];
     if (p.kind == Point) targets_[c] = {cloud_.points.data() + p.row, 3};

@@ -39,19 +39,27 @@ struct Ctx {
   }
 };
 
+// A key or module name as text: a null, list or map there is a ConfigError, not yaml-cpp's bad conversion.
+std::string name_of(const YAML::Node& n, const Ctx& ctx, const std::string& what) {
+  if (!n.IsScalar())
+    ctx.fail(n, "expected " + what + " (a plain name), found " + (n.IsSequence() || n.IsMap() ? "a list or map" : "nothing"));
+  return n.Scalar();
+}
+
 // A module entry is "Name" or {Name: {param: value, ...}}.
 std::pair<std::string, std::map<std::string, std::string>> module_entry(const YAML::Node& n, const Ctx& ctx) {
-  if (n.IsScalar()) return {n.as<std::string>(), {}};
+  if (n.IsScalar()) return {n.Scalar(), {}};
   if (!n.IsMap() || n.size() != 1) ctx.fail(n, "expected a module name or a map {ModuleName: {parameters}}");
   // yaml-cpp's iterator yields a temporary pair: copy the nodes (they are handles) before it goes.
   const auto entry = *n.begin();
-  const std::string name = entry.first.as<std::string>();
+  const std::string name = name_of(entry.first, ctx, "a module name");
   const YAML::Node p = entry.second;
   std::map<std::string, std::string> params;
   if (p.IsMap()) {
     for (const auto& kv : p) {
-      if (!kv.second.IsScalar()) ctx.fail(kv.second, "parameter '" + kv.first.as<std::string>() + "' must be a scalar");
-      params[kv.first.as<std::string>()] = kv.second.as<std::string>();
+      const std::string key = name_of(kv.first, ctx, "a parameter name of '" + name + "'");
+      if (!kv.second.IsScalar()) ctx.fail(kv.second, "parameter '" + key + "' must be a scalar");
+      params[key] = kv.second.Scalar();
     }
   } else if (!p.IsNull()) {
     ctx.fail(p, "parameters of '" + name + "' must be a map");
@@ -137,7 +145,7 @@ Pipeline parse_pipeline(const std::string& text, const std::string& source) {
   }
   if (!root.IsMap()) ctx.fail(root, "expected a map with keys such as readingDataPointsFilters, matcher, outlierFilters");
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = name_of(kv.first, ctx, "a top-level key");
     bool known = false;
     for (const char* k : kTopLevel) known |= key == k;
     if (!known) {
