@@ -39,7 +39,8 @@ void plot_trajectories(const std::string& png, const std::vector<Run>& runs, con
   const std::string dat = quoted(fs::path(stem + ".dat").filename().string());
   for (size_t i = 0; i < all.size(); ++i) {
     const bool ref = reference && i == 0;
-    const std::string style = ref ? "lc rgb 'black' lw 2" : "lc " + std::to_string(i) + " lw 1.2";
+    static const char* const colours[] = {"#e41a1c", "#377eb8", "#4daf4a", "#984ea3", "#ff7f00", "#a65628", "#f781bf", "#999999", "#66c2a5", "#e6ab02"};
+    const std::string style = ref ? "lc rgb 'black' lw 2" : std::string("lc rgb '") + colours[(i - (reference ? 1 : 0)) % 10] + "' lw 1.2";
     script << (i ? ", \\\n  " : "") << dat << " index " << i << " with lines " << style << " title " << quoted(all[i]->label)
            << ", " << dat << " index " << i << " every ::" << (all[i]->poses.empty() ? 0 : all[i]->poses.size() - 1)
            << " with points pt 6 ps 2 " << style << " notitle";
