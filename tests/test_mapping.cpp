@@ -171,3 +171,30 @@ TEST(KittiSequence, PosesAreCameraPosesTimesTheCalibration) {
     EXPECT_NE(std::string(e.what()).find("Tr:"), std::string::npos) << e.what();
   }
 }
+
+// The odometry prior: the last registered pose moved by the odometry's own motion; with an odometry that drifts
+// (5 % scale error, 0.5 deg of yaw per scan), mapping still follows the route.
+TEST(Mapper, OdometryPriorCorrectsADriftingOdometry) {
+  const auto route = study::make_route_dataset(1);
+  Mapper m(default_mapping_pipeline(), MapperOptions{});
+  EXPECT_TRUE(m.predict(at(1, 0), at(3, 1)).isApprox(at(3, 1))) << "no scan yet: the odometry pose itself";
+  std::vector<Eigen::Isometry3d> odometry = {route->pose(0)}, est, truth;
+  for (int i = 1; i < 40; ++i) {
+    Eigen::Isometry3d motion = route->pose(i - 1).inverse() * route->pose(i);
+    motion.translation() *= 1.05;
+    motion.linear() = motion.linear() * Eigen::AngleAxisd(0.5 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    odometry.push_back(odometry.back() * motion);
+  }
+  for (int i = 0; i < 40; ++i) {
+    const Eigen::Isometry3d prior = i == 0 ? odometry[0] : m.predict(odometry[static_cast<size_t>(i - 1)], odometry[static_cast<size_t>(i)]);
+    if (i > 0) {
+      const Eigen::Isometry3d expected = m.records().back().pose * (odometry[static_cast<size_t>(i - 1)].inverse() * odometry[static_cast<size_t>(i)]);
+      EXPECT_LT((prior.matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    }
+    est.push_back(m.add(route->scan(i), prior).pose);
+    truth.push_back(route->pose(i));
+  }
+  const TrajectoryError e = evaluate(est, truth), raw = evaluate(odometry, truth);
+  EXPECT_GT(raw.end_translation, 0.5) << "the odometry alone drifts";
+  EXPECT_LT(e.end_translation, 0.01 * e.length) << "end-point error " << e.end_translation << " m over " << e.length << " m";
+}
