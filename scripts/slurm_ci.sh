@@ -22,6 +22,7 @@ stop_daemons() {
   for pidfile in "$T/slurmd.pid" "$T/slurmctld.pid"; do
     [ -f "$pidfile" ] && $SUDO kill "$(cat "$pidfile")" 2>/dev/null || true
   done
+  for _ in $(seq 20); do pgrep -x slurmctld >/dev/null || pgrep -x slurmd >/dev/null || break; sleep 0.5; done
   [ -n "${MUNGE_STARTED:-}" ] && [ -f /run/munge/munged.pid ] && $SUDO kill "$(cat /run/munge/munged.pid)" 2>/dev/null || true
 }
 fail() { echo "slurm_ci: FAIL: $*" >&2; for l in "$T"/*.log "$T"/study/logs/*.out; do [ -f "$l" ] && { echo "--- $l"; tail -20 "$l"; }; done; exit 1; }
@@ -107,4 +108,6 @@ same=$(sqlite3 "$T/merged.db" "ATTACH '$T/local.db' AS l; SELECT COUNT(*) FROM r
 echo "== local rows $total, merged rows $merged, identical $same"
 [ "$total" -gt 0 ] && [ "$total" = "$merged" ] && [ "$same" = "$total" ] || fail "merged rows differ from the local run"
 echo "== slurm_ci passed"
+stop_daemons   # before removing $T: the pid files are in it
+trap - EXIT
 rm -rf "$T"
