@@ -14,13 +14,9 @@
 #include "support/test_support.hpp"
 
 using namespace robicp::study;
+using robicp::test::fresh_path;
 
 namespace {
-std::string fresh(const std::string& name) {
-  const std::string path = robicp::test::temp_dir() + "/" + name;
-  for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
-  return path;
-}
 
 // One small environment, 3 pairs, 2 configurations, 2 perturbations: 12 jobs in 3 shards.
 PlanFile small_plan() {
@@ -56,7 +52,7 @@ TEST(PlanFile, RoundTripsEveryOption) {
   p.options.config = "/etc/robicp/pipeline with space.yaml";
   p.options.max_angle_deg = 12.5;
   p.options.seed = 18446744073709551557ull;
-  const std::string path = fresh("plan.yaml");
+  const std::string path = fresh_path("plan.yaml");
   write_plan_file(path, p);
   const PlanFile q = read_plan_file(path);
   EXPECT_EQ(Plan(q.options).to_text(), Plan(p.options).to_text());
@@ -103,7 +99,7 @@ TEST(Shards, WholePairsInBalancedContiguousBlocks) {
 
 TEST(Shards, MergeEqualsOneRunAndRefusesMissingOrDuplicatedJobs) {
   const PlanFile pf = small_plan();
-  const std::string plan_path = fresh("cluster.yaml");
+  const std::string plan_path = fresh_path("cluster.yaml");
   write_plan_file(plan_path, pf);
   for (int s = 0; s < 3; ++s) std::filesystem::remove(shard_db_path(plan_path, s));
   run_shard(plan_path, pf, 0);
@@ -112,7 +108,7 @@ TEST(Shards, MergeEqualsOneRunAndRefusesMissingOrDuplicatedJobs) {
   EXPECT_TRUE(status[0].complete() && status[2].complete());
   EXPECT_FALSE(status[1].exists);
 
-  const std::string merged = fresh("merged.db");
+  const std::string merged = fresh_path("merged.db");
   try {
     merge_shards({shard_db_path(plan_path, 0), shard_db_path(plan_path, 2)}, merged);
     ADD_FAILURE() << "merged without shard 1";
@@ -122,8 +118,8 @@ TEST(Shards, MergeEqualsOneRunAndRefusesMissingOrDuplicatedJobs) {
   EXPECT_FALSE(std::filesystem::exists(merged)) << "a refused merge writes nothing";
   MergeOptions partial;
   partial.allow_partial = true;
-  EXPECT_EQ(merge_shards({shard_db_path(plan_path, 0), shard_db_path(plan_path, 2)}, fresh("partial.db"), partial).rows, 8);
-  EXPECT_THROW(merge_shards({shard_db_path(plan_path, 0), shard_db_path(plan_path, 0)}, fresh("dup.db")), robicp::Error);
+  EXPECT_EQ(merge_shards({shard_db_path(plan_path, 0), shard_db_path(plan_path, 2)}, fresh_path("partial.db"), partial).rows, 8);
+  EXPECT_THROW(merge_shards({shard_db_path(plan_path, 0), shard_db_path(plan_path, 0)}, fresh_path("dup.db")), robicp::Error);
 
   run_shard(plan_path, pf, 1);
   const MergeSummary sum = merge_shards({shard_db_path(plan_path, 0), shard_db_path(plan_path, 1), shard_db_path(plan_path, 2)}, merged);
@@ -131,7 +127,7 @@ TEST(Shards, MergeEqualsOneRunAndRefusesMissingOrDuplicatedJobs) {
   EXPECT_TRUE(sum.missing.empty());
 
   RunOptions one;
-  one.database = fresh("one.db");
+  one.database = fresh_path("one.db");
   one.progress = false;
   run_study(Plan(pf.options), one);
   const auto a = ResultsDb(merged, ResultsDb::Mode::ReadOnly).rows(), b = ResultsDb(one.database, ResultsDb::Mode::ReadOnly).rows();
@@ -145,7 +141,7 @@ TEST(Shards, MergeEqualsOneRunAndRefusesMissingOrDuplicatedJobs) {
 
 TEST(Shards, AShardDatabaseRefusesAnotherShard) {
   const PlanFile pf = small_plan();
-  const std::string plan_path = fresh("wrong.yaml");
+  const std::string plan_path = fresh_path("wrong.yaml");
   write_plan_file(plan_path, pf);
   std::filesystem::remove(shard_db_path(plan_path, 0));
   run_shard(plan_path, pf, 0);

@@ -12,6 +12,7 @@
 #include "support/test_support.hpp"
 
 using namespace robicp::study;
+using robicp::test::fresh_path;
 
 namespace {
 // A tiny plan: one small simulated environment, two pairs, a few filters.
@@ -24,11 +25,6 @@ PlanOptions tiny() {
   return o;
 }
 
-std::string fresh_db(const std::string& name) {
-  const std::string path = robicp::test::temp_dir() + "/" + name;
-  for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
-  return path;
-}
 
 RunOptions quiet(const std::string& db, int threads) {
   RunOptions r;
@@ -161,12 +157,12 @@ TEST(StudyPlan, PerturbationsAreThePapersAndSharedAcrossFilters) {
 
 TEST(StudyRun, ResumedRunEqualsUninterruptedAndThreadCountDoesNotMatter) {
   const Plan plan(tiny());
-  const std::string full = fresh_db("full.db");
+  const std::string full = fresh_path("full.db");
   const RunSummary s = run_study(plan, quiet(full, 2));
   EXPECT_EQ(s.ran, plan.size());
 
   // Interrupted after a few jobs, then resumed, on one thread.
-  const std::string resumed = fresh_db("resumed.db");
+  const std::string resumed = fresh_path("resumed.db");
   RunOptions first = quiet(resumed, 1);
   first.max_jobs = 5;
   EXPECT_EQ(run_study(plan, first).ran, 5);
@@ -181,7 +177,7 @@ TEST(StudyRun, ResumedRunEqualsUninterruptedAndThreadCountDoesNotMatter) {
 
 TEST(StudyRun, RowsHoldTheProtocolsErrors) {
   const Plan plan(tiny());
-  const std::string db = fresh_db("rows.db");
+  const std::string db = fresh_path("rows.db");
   run_study(plan, quiet(db, 2));
   for (const Row& r : ResultsDb(db).rows()) {
     EXPECT_GE(r.overlap, 0.0);
@@ -194,7 +190,7 @@ TEST(StudyRun, RowsHoldTheProtocolsErrors) {
 }
 
 TEST(StudyRun, AnotherPlanIsRefused) {
-  const std::string db = fresh_db("other.db");
+  const std::string db = fresh_path("other.db");
   RunOptions o = quiet(db, 1);
   o.max_jobs = 1;
   run_study(Plan(tiny()), o);

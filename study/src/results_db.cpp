@@ -1,9 +1,12 @@
 #include "robicp/study/results_db.hpp"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 
 #include "robicp/error.hpp"
@@ -56,6 +59,27 @@ struct Stmt {
   ~Stmt() { sqlite3_finalize(s); }
 };
 
+// SQLite's message with the system's reason when there is one ("disk I/O error (File too large)").
+std::string sqlite_error(sqlite3* db) {
+  if (!db) return "out of memory";
+  std::string msg = sqlite3_errmsg(db);
+  const int sys = sqlite3_system_errno(db);
+  if (sys != 0) msg += std::string(" (") + std::strerror(sys) + ")";
+  const int code = sqlite3_errcode(db) & 0xff;
+  if (code == SQLITE_FULL || code == SQLITE_IOERR) msg += " - is the disk full?";
+  return msg;
+}
+
+// Why a results database cannot be written there, before SQLite tries: "" if it can.
+std::string unwritable(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(path, ec)) return ::access(path.c_str(), W_OK) == 0 ? "" : std::string("the file is not writable (") + std::strerror(errno) + ")";
+  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  if (!fs::is_directory(dir, ec)) return "directory " + dir.string() + " does not exist";
+  return ::access(dir.c_str(), W_OK) == 0 ? "" : "directory " + dir.string() + " is not writable (" + std::strerror(errno) + ")";
+}
+
 std::string text_col(sqlite3_stmt* s, int i) {
   const auto* t = sqlite3_column_text(s, i);
   return t ? reinterpret_cast<const char*>(t) : "";
@@ -63,9 +87,13 @@ std::string text_col(sqlite3_stmt* s, int i) {
 }  // namespace
 
 ResultsDb::ResultsDb(const std::string& path, Mode mode) : path_(path) {
+  if (mode == Mode::ReadWrite) {
+    const std::string why = unwritable(path);
+    if (!why.empty()) throw Error(path + ": cannot create or update the results database: " + why);
+  }
   const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    const std::string msg = sqlite_error(db_);
     sqlite3_close(db_);
     db_ = nullptr;
     throw Error(path + ": cannot open results database: " + msg);
@@ -93,8 +121,9 @@ ResultsDb::~ResultsDb() { sqlite3_close(db_); }
 void ResultsDb::exec(const char* sql) const {
   char* err = nullptr;
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string msg = err ? err : sqlite3_errmsg(db_);
+    std::string msg = err ? err : sqlite3_errmsg(db_);
     sqlite3_free(err);
+    if (sqlite3_system_errno(db_) != 0) msg += std::string(" (") + std::strerror(sqlite3_system_errno(db_)) + ")";
     throw Error(path_ + ": SQLite: " + msg);
   }
 }
@@ -151,13 +180,15 @@ void ResultsDb::insert(const std::vector<Row>& rows) {
       sqlite3_bind_text(st.s, ++i, r.status.c_str(), -1, SQLITE_TRANSIENT);
       sqlite3_bind_double(st.s, ++i, r.seconds);
       if (sqlite3_step(st.s) != SQLITE_DONE)
-        throw Error(path_ + ": cannot store job " + std::to_string(r.job_id) + ": " + sqlite3_errmsg(db_));
+        throw Error(path_ + ": cannot store job " + std::to_string(r.job_id) + ": " + sqlite_error(db_));
     }
+    // COMMIT writes the pages (a full disk fails here): inside the try, so a failed one is rolled back.
+    if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK)
+      throw Error(path_ + ": cannot commit " + std::to_string(rows.size()) + " rows: " + sqlite_error(db_));
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
-  exec("COMMIT");
 }
 
 void ResultsDb::copy_rows_from(const std::string& other) {

@@ -165,14 +165,24 @@ RunSummary run_study(const Plan& plan, const RunOptions& opt) {
       if (opt.progress) bar.add(static_cast<std::int64_t>(batch.size()));
     };
     auto last = std::chrono::steady_clock::now();
-    while (running > 0) {  // commit regularly, so a kill loses only what is in flight
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < opt.flush_seconds) continue;
+    try {
+      while (running > 0) {  // commit regularly, so a kill loses only what is in flight
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < opt.flush_seconds) continue;
+        flush();
+        last = std::chrono::steady_clock::now();
+      }
+      for (auto& th : pool) th.join();
       flush();
-      last = std::chrono::steady_clock::now();
+    } catch (const Error& e) {  // a failed write (full disk...): stop the workers; committed rows stay
+      g_stop = true;
+      for (auto& th : pool)
+        if (th.joinable()) th.join();
+      std::signal(SIGINT, old_int);
+      std::signal(SIGTERM, old_term);
+      throw Error(std::string(e.what()) + "\n" + std::to_string(db.count()) +
+                  " registrations stored before are kept; free space and run the same command again to go on");
     }
-    for (auto& th : pool) th.join();
-    flush();
     if (failure) std::rethrow_exception(failure);
   }
   if (opt.progress) bar.finish();

@@ -22,6 +22,12 @@ std::string temp_dir() {
   return dir;
 }
 
+std::string fresh_path(const std::string& name) {
+  const std::string path = temp_dir() + "/" + name;
+  for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
+  return path;
+}
+
 namespace {
 struct Box {
   Eigen::Vector3f lo, hi;

@@ -12,6 +12,8 @@ namespace robicp::test {
 std::string data_path(const std::string& name);
 // A temporary directory unique to this test process.
 std::string temp_dir();
+// A path in temp_dir() with no file there (nor SQLite's -wal/-shm companions).
+std::string fresh_path(const std::string& name);
 
 // A closed room (floor, ceiling, 4 walls) with a box and a pillar inside, about 8 x 6 x 3 m, `n` points
 // sampled uniformly on its surfaces, exact normals, seeded. Well constrained for point-to-plane.
