@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "robicp/error.hpp"
+#include "robicp/util/memory.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"robicp: robust point cloud registration (ICP with the 14 outlier filters of Babin et al. 2019)"};
@@ -18,6 +19,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const robicp::Error& e) {
     std::cerr << "robicp: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {  // an allocation no check foresaw: still a message, not an abort
+    std::cerr << "robicp: error: out of memory (" << robicp::format_bytes(robicp::available_memory())
+              << " available): subsample the input or give robicp more memory\n";
     return 1;
   }
   return 0;

@@ -29,6 +29,8 @@ std::string read_file_bytes(const std::string& path) {
     const long size = std::ftell(f.get());
     std::rewind(f.get());
     if (size > 0) {
+      require_memory(2 * static_cast<std::uint64_t>(size), path + ": reading this " + format_bytes(static_cast<std::uint64_t>(size)) + " file",
+                     " (the file's bytes and the cloud parsed from them)");
       data.resize(static_cast<std::size_t>(size));
       data.resize(std::fread(data.data(), 1, data.size(), f.get()));
     }

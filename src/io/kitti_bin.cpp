@@ -8,7 +8,8 @@ namespace robicp {
 
 using namespace io_detail;
 
-PointCloud read_kitti_bin(const std::string& path) {
+// The reader proper; read_kitti_bin adds the memory guard.
+static PointCloud parse_kitti_bin(const std::string& path) {
   const std::string bytes = read_file_bytes(path);
   constexpr std::size_t record = 16;
   const std::size_t n = bytes.size() / record;
@@ -43,6 +44,10 @@ void write_kitti_bin(const std::string& path, const PointCloud& cloud) {
     store<float>(out, intensity ? (*intensity)(0, i) : 0.f, swap);
   }
   write_file_bytes(path, out);
+}
+
+PointCloud read_kitti_bin(const std::string& path) {
+  return guard_memory(path, [&] { return parse_kitti_bin(path); });
 }
 
 }  // namespace robicp

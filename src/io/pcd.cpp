@@ -125,7 +125,8 @@ std::vector<Scalar> field_types(const std::string& path, Header& h) {
 
 }  // namespace
 
-PointCloud read_pcd(const std::string& path) {
+// The reader proper; read_pcd adds the memory guard.
+static PointCloud parse_pcd(const std::string& path) {
   const std::string bytes = read_file_bytes(path);
   TextScanner in(bytes, path);
   Header h = parse_header(in);
@@ -221,6 +222,10 @@ void write_pcd(const std::string& path, const PointCloud& cloud, PcdEncoding enc
   const bool swap = host_is_big_endian();
   append_rows(out, cols, cloud.size(), encoding == PcdEncoding::Binary, swap);
   write_file_bytes(path, out);
+}
+
+PointCloud read_pcd(const std::string& path) {
+  return guard_memory(path, [&] { return parse_pcd(path); });
 }
 
 }  // namespace robicp

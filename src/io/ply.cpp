@@ -205,7 +205,8 @@ void read_ascii(TextScanner& in, const Header& h, CloudBuilder& builder) {
 
 }  // namespace
 
-PointCloud read_ply(const std::string& path) {
+// The reader proper; read_ply adds the memory guard.
+static PointCloud parse_ply(const std::string& path) {
   const std::string bytes = read_file_bytes(path);
   TextScanner in(bytes, path);
   const Header h = parse_header(in);
@@ -237,6 +238,10 @@ void write_ply(const std::string& path, const PointCloud& cloud, PlyEncoding enc
   const bool swap = (encoding == PlyEncoding::BinaryBigEndian) != host_is_big_endian();
   append_rows(out, cols, cloud.size(), encoding != PlyEncoding::Ascii, swap);
   write_file_bytes(path, out);
+}
+
+PointCloud read_ply(const std::string& path) {
+  return guard_memory(path, [&] { return parse_ply(path); });
 }
 
 }  // namespace robicp

@@ -21,7 +21,8 @@ char detect_delimiter(std::string_view line) {
 }
 }  // namespace
 
-PointCloud read_table(const std::string& path, const DefaultNames& default_names) {
+// The reader proper; read_table adds the memory guard.
+static PointCloud parse_table(const std::string& path, const DefaultNames& default_names) {
   const std::string bytes = read_file_bytes(path);
   TextScanner in(bytes, path);
   std::string_view line;
@@ -99,6 +100,10 @@ void write_table(const std::string& path, const PointCloud& cloud, char delim, b
     out += '\n';
   }
   write_file_bytes(path, out);
+}
+
+PointCloud read_table(const std::string& path, const DefaultNames& default_names) {
+  return guard_memory(path, [&] { return parse_table(path, default_names); });
 }
 
 }  // namespace robicp::io_detail

@@ -108,7 +108,8 @@ void skip_cells(TextScanner& in, const std::string& section) {
 
 }  // namespace
 
-PointCloud read_vtk(const std::string& path) {
+// The reader proper; read_vtk adds the memory guard.
+static PointCloud parse_vtk(const std::string& path) {
   const std::string bytes = read_file_bytes(path);
   TextScanner in(bytes, path);
   std::string_view line;
@@ -241,6 +242,10 @@ void write_vtk(const std::string& path, const PointCloud& cloud) {
     write_rows(d.data(), d.rows());
   }
   write_file_bytes(path, out);
+}
+
+PointCloud read_vtk(const std::string& path) {
+  return guard_memory(path, [&] { return parse_vtk(path); });
 }
 
 }  // namespace robicp

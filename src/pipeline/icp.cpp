@@ -4,6 +4,7 @@
 
 #include "robicp/error.hpp"
 #include "robicp/matching/tracked_knn.hpp"
+#include "robicp/util/memory.hpp"
 
 namespace robicp {
 
@@ -24,10 +25,18 @@ Eigen::Vector3d finite_centroid(const Matrix3Xf& points) {
   return n > 0 ? Eigen::Vector3d(sum / static_cast<double>(n)) : Eigen::Vector3d::Zero();
 }
 
+const char* const kSubsample =
+    ": subsample the cloud first (RandomSamplingDataPointsFilter or VoxelGridDataPointsFilter at the start of its"
+    " filter list) or give robicp more memory";
+
+// Each filter checks that its working memory is available for the cloud as it is when its turn comes.
 void run_filters(const std::vector<std::shared_ptr<const DataFilter>>& filters, PointCloud& cloud,
                  std::uint64_t seed) {
   Rng rng(seed);
-  for (const auto& f : filters) f->apply(cloud, rng);
+  for (const auto& f : filters) {
+    require_memory(f->working_bytes(cloud.size()), f->name() + " on " + std::to_string(cloud.size()) + " points", kSubsample);
+    f->apply(cloud, rng);
+  }
 }
 
 // Buffers of one registration, sized once so the loop does not allocate.
@@ -118,6 +127,8 @@ std::shared_ptr<const Reference> Icp::index_reference(PointCloud cloud) const {
   if ((pipeline_.minimizer->needs_reference_normals() || needs_point_to_plane_) && !cloud.has_normals())
     throw Error(pipeline_.minimizer->name() +
                 " needs reference normals: add SurfaceNormalDataPointsFilter to referenceDataPointsFilters");
+  // The centred copy and the kd-tree (sorted copy, ids both ways, nodes).
+  require_memory(64 * static_cast<std::uint64_t>(cloud.size()), "the kd-tree of a reference of " + std::to_string(cloud.size()) + " points", kSubsample);
   auto ref = std::make_shared<Reference>();
   ref->origin = finite_centroid(cloud.points);
   // Subtracted in double: a float origin far from zero would be off by up to its ulp (6 cm at 1e6 m).
@@ -147,6 +158,9 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     return r;
   }
   const int k = pipeline_.matcher.knn;
+  // Per reading point: centred and moved copies, tracked neighbours, k pairs with ids, errors and weights.
+  require_memory((64 + 48 * static_cast<std::uint64_t>(k)) * static_cast<std::uint64_t>(reading.size()),
+                 "registering a reading of " + std::to_string(reading.size()) + " points", kSubsample);
   const Eigen::Isometry3d centre(Eigen::Translation3d(ref.origin));
   // The reading is centred on the same origin (in double) and T maps centred reading to centred reference, so
   // float rotations act on small coordinates and the checkers see the motion at the clouds, not at a far origin.

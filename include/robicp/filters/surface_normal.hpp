@@ -27,6 +27,10 @@ class SurfaceNormalFilter : public DataFilter {
   explicit SurfaceNormalFilter(SurfaceNormalOptions options = {});
   std::string name() const override { return "SurfaceNormalDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
+  // k neighbour ids and distances per point, the kd-tree, the PCA outputs.
+  std::uint64_t working_bytes(Index points) const override {
+    return (8 * static_cast<std::uint64_t>(o_.knn) + 160) * static_cast<std::uint64_t>(points);
+  }
   const SurfaceNormalOptions& options() const { return o_; }
 
  private:

@@ -1,0 +1,27 @@
+#pragma once
+// Memory budget: large inputs are checked before the work that would exhaust memory, so that a too large
+// reading gets a clear message instead of an allocator abort or the kernel's OOM killer.
+#include <cstdint>
+#include <string>
+
+#include "robicp/error.hpp"
+
+namespace robicp {
+
+// Not enough memory for a step; the message says how much it needs, how much there is, and what to do.
+struct MemoryError : Error {
+  using Error::Error;
+};
+
+// Bytes this process can still allocate: the least of the system's available memory (MemAvailable +
+// SwapFree), what the address-space limit (RLIMIT_AS) leaves, and what the budget ROBICP_MAX_MEMORY
+// (bytes, or with a K, M, G suffix) leaves above the resident size. UINT64_MAX where none is known.
+std::uint64_t available_memory();
+
+// "1.5 GiB", "640 MiB", "12 KiB".
+std::string format_bytes(std::uint64_t bytes);
+
+// Throws MemoryError "<what> needs about N of memory, M available<advice>" if `bytes` > available_memory().
+void require_memory(std::uint64_t bytes, const std::string& what, const std::string& advice = "");
+
+}  // namespace robicp

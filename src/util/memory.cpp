@@ -1,0 +1,84 @@
+#include "robicp/util/memory.hpp"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace robicp {
+
+namespace {
+constexpr std::uint64_t kUnknown = std::numeric_limits<std::uint64_t>::max();
+
+// A "Key:   123 kB" field of /proc/meminfo or /proc/self/status, in bytes (kUnknown if absent).
+std::uint64_t proc_field(const char* file, const std::string& key) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.compare(0, key.size(), key) != 0 || line.size() <= key.size() || line[key.size()] != ':') continue;
+    std::istringstream fields(line.substr(key.size() + 1));
+    std::uint64_t kb = 0;
+    if (fields >> kb) return kb * 1024;
+  }
+  return kUnknown;
+}
+
+// ROBICP_MAX_MEMORY: "2G", "512M", "1048576"; kUnknown if unset or malformed.
+std::uint64_t env_budget() {
+  const char* text = std::getenv("ROBICP_MAX_MEMORY");
+  if (!text || !*text) return kUnknown;
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || value < 0) return kUnknown;
+  double scale = 1;
+  switch (*end) {
+    case 'k': case 'K': scale = 1024.0; break;
+    case 'm': case 'M': scale = 1024.0 * 1024; break;
+    case 'g': case 'G': scale = 1024.0 * 1024 * 1024; break;
+    case '\0': break;
+    default: return kUnknown;
+  }
+  return static_cast<std::uint64_t>(value * scale);
+}
+
+std::uint64_t left(std::uint64_t limit, std::uint64_t used) {
+  if (limit == kUnknown) return kUnknown;
+  return used == kUnknown ? limit : (limit > used ? limit - used : 0);
+}
+}  // namespace
+
+std::uint64_t available_memory() {
+  std::uint64_t avail = kUnknown;
+  const std::uint64_t mem = proc_field("/proc/meminfo", "MemAvailable"), swap = proc_field("/proc/meminfo", "SwapFree");
+  if (mem != kUnknown) avail = mem + (swap == kUnknown ? 0 : swap);
+  rlimit as{};
+  if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY)
+    avail = std::min(avail, left(static_cast<std::uint64_t>(as.rlim_cur), proc_field("/proc/self/status", "VmSize")));
+  return std::min(avail, left(env_budget(), proc_field("/proc/self/status", "VmRSS")));
+}
+
+std::string format_bytes(std::uint64_t bytes) {
+  const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB"};
+  double v = static_cast<double>(bytes);
+  int u = 0;
+  while (v >= 1024 && u < 4) {
+    v /= 1024;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", v, units[u]);
+  return buf;
+}
+
+void require_memory(std::uint64_t bytes, const std::string& what, const std::string& advice) {
+  const std::uint64_t avail = available_memory();
+  if (bytes <= avail) return;
+  throw MemoryError(what + " needs about " + format_bytes(bytes) + " of memory, " + format_bytes(avail) +
+                    " available" + advice);
+}
+
+}  // namespace robicp
