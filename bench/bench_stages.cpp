@@ -5,6 +5,7 @@
 #include "robicp/io/io.hpp"
 #include "robicp/matching/kdtree.hpp"
 #include "robicp/minimizers/point_to_plane.hpp"
+#include "robicp/outliers/scale.hpp"
 #include "robicp/util/perturbation.hpp"
 #include "robicp/util/random.hpp"
 
@@ -54,8 +55,36 @@ void BM_KnnQuery(benchmark::State& state) {
   state.counters["ns_per_query"] = benchmark::Counter(1e-9 * static_cast<double>(q.cols()),
                                                       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+// The MAD scale of 57 000 errors (two medians, radix selection) against the same two medians by
+// std::nth_element, the previous implementation: the ratio of the two is the gain per ICP iteration.
+Eigen::ArrayXf errors(Index n) {
+  Rng rng(2);
+  Eigen::ArrayXf e(n);
+  for (Index i = 0; i < n; ++i) e[i] = static_cast<float>(std::abs(rng.normal()) * 0.05 + (rng.uniform(0, 1) < 0.2 ? rng.uniform(0, 3) : 0));
+  return e;
+}
+void BM_MadScaleRadix(benchmark::State& state) {
+  const Eigen::ArrayXf e = errors(state.range(0));
+  std::vector<float> scratch;
+  for (auto _ : state) benchmark::DoNotOptimize(mad_scale(e, scratch));
+}
+void BM_MadScaleNthElement(benchmark::State& state) {
+  const Eigen::ArrayXf e = errors(state.range(0));
+  std::vector<float> v;
+  for (auto _ : state) {
+    v.assign(e.data(), e.data() + e.size());
+    const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+    std::nth_element(v.begin(), mid, v.end());
+    const double m2 = static_cast<double>(*mid) * *mid;
+    for (float& x : v) x = static_cast<float>(std::sqrt(std::abs(static_cast<double>(x) * x - m2)));
+    std::nth_element(v.begin(), mid, v.end());
+    benchmark::DoNotOptimize(*mid);
+  }
+}
 }  // namespace
 
+BENCHMARK(BM_MadScaleRadix)->Arg(57000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MadScaleNthElement)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PointToPlaneSolve)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KnnQuery)->Args({1, 0})->Args({3, 0})->Args({4, 0})->Args({4, 30})->Args({4, 100})->Args({20, 0})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -20,6 +20,7 @@
 #include "robicp/outliers/scale.hpp"
 #include "robicp/outliers/trimming.hpp"
 #include "robicp/outliers/weights.hpp"
+#include "../src/outliers/select.hpp"
 #include "robicp/util/random.hpp"
 
 namespace robicp {
@@ -718,3 +719,25 @@ TEST(PaperFilters, EveryNameMakesAValidModule) {
 
 }  // namespace
 }  // namespace robicp
+
+// Radix selection and partial sorting equal nth_element and sort, with ties, zeros, +inf and negatives.
+TEST(RadixSelect, EqualsNthElementAndSort) {
+  robicp::Rng rng(31);
+  std::vector<float> work, out;
+  for (int trial = 0; trial < 200; ++trial) {
+    const size_t n = 1 + static_cast<size_t>(rng.uniform(0, trial < 100 ? 50 : 5000));
+    std::vector<float> v(n);
+    for (float& x : v) {
+      const double u = rng.uniform(0, 1);
+      x = u < 0.1 ? 0.f : u < 0.15 ? std::numeric_limits<float>::infinity() : u < 0.3 ? 0.25f  // ties
+          : u < 0.35 ? static_cast<float>(-rng.uniform(0, 10)) : static_cast<float>(rng.uniform(0, 1) * std::pow(10.0, rng.uniform(-6, 3)));
+    }
+    std::vector<float> sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    const size_t k = static_cast<size_t>(rng.uniform(0, static_cast<double>(n) - 1e-9));
+    ASSERT_EQ(robicp::select_detail::kth_smallest(v.data(), n, k, work), sorted[k]) << "n " << n << " k " << k;
+    const size_t m = 1 + static_cast<size_t>(rng.uniform(0, static_cast<double>(n) - 1e-9));
+    robicp::select_detail::smallest_sorted(v.data(), n, m, out, work);
+    ASSERT_EQ(out, std::vector<float>(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(m))) << "n " << n << " m " << m;
+  }
+}

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "robicp/outliers/scale.hpp"
+#include "select.hpp"
 
 namespace robicp {
 
@@ -18,12 +19,9 @@ bool near_integer(double x, double& r) {
 
 Eigen::Index clamp_count(Eigen::Index m, Eigen::Index n) { return std::clamp<Eigen::Index>(m, 1, n); }
 
-// The m-th smallest (1-based) of d, via nth_element on scratch.
+// The m-th smallest (1-based) of d.
 float kth_smallest(const Eigen::ArrayXf& d, Eigen::Index m, std::vector<float>& scratch) {
-  scratch.assign(d.data(), d.data() + d.size());
-  auto it = scratch.begin() + static_cast<std::ptrdiff_t>(m - 1);
-  std::nth_element(scratch.begin(), it, scratch.end());
-  return *it;
+  return select_detail::kth_smallest(d.data(), static_cast<size_t>(d.size()), static_cast<size_t>(m - 1), scratch);
 }
 }  // namespace
 
@@ -63,10 +61,8 @@ OverlapEstimate optimize_overlap(const Eigen::ArrayXf& d, double min_ratio, doub
   const Eigen::Index hi = std::max(lo, clamp_count(floor_count(max_ratio * nd), n));
 
   // Only the hi smallest values are needed, in order.
-  scratch.assign(d.data(), d.data() + n);
-  const auto end = scratch.begin() + static_cast<std::ptrdiff_t>(hi);
-  if (hi < n) std::nth_element(scratch.begin(), end - 1, scratch.end());
-  std::sort(scratch.begin(), end);
+  thread_local std::vector<float> work;
+  select_detail::smallest_sorted(d.data(), static_cast<size_t>(n), static_cast<size_t>(hi), scratch, work);
 
   // Minimize log FRMSD^2 = log(S_m / m) - 2 lambda log f (same argmin as FRMSD). In the log domain the
   // f term is finite for every m, so no inf * 0 when S_m = 0 and f^(-2 lambda) overflows.

@@ -24,7 +24,7 @@ constexpr double kMinScale = 1e-9;
 constexpr double kBergInitialFactor = 1.9;
 constexpr double kBergConvergenceRate = 0.85;
 
-// Median (upper, see above) of `values`, via nth_element on a copy in `scratch`.
+// Median (upper, see above) of `values`, by radix selection using `scratch`.
 double median(const Eigen::ArrayXf& values, std::vector<float>& scratch);
 // Median of absolute deviation of a sample x: median(|x - median(x)|), both medians upper, no 1.4826
 // consistency factor (libpointmatcher's Matches::getMedianAbsDeviation).
