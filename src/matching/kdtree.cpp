@@ -15,6 +15,8 @@ struct CloudAdaptor {
   bool kdtree_get_bbox(BBox&) const { return false; }
 };
 
+constexpr int kBlock = 8;  // points scanned at once in a leaf
+
 using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor, float, int>,
                                                  CloudAdaptor, 3, int>;
 
@@ -62,23 +64,98 @@ float candidate_bound(const Matrix3Xf& pts, const float* q, const int* cand, int
 }
 }  // namespace
 
-// The tree's points are stored in leaf order, so a leaf's points are contiguous in memory (a search reads
-// whole leaves); ids are mapped back to the caller's order at the boundary.
+// nanoflann builds the tree; searches walk a compact copy of it: nodes in depth-first order (the first child
+// follows its parent) of 16 bytes, points in leaf order as x, y, z arrays scanned 8 at a time. Same walk as
+// nanoflann's searchLevel (incremental distance to the cell, nearer child first, strict offers against the
+// current k-th), so the same answers, without the adaptor's indirections. Ids are mapped back to the caller's order at the boundary.
 struct KdTree::Impl {
+  struct Node {
+    float lo, hi;  // the children's extents along dim: left child <= lo, right child >= hi
+    int a, b;      // internal: a = dim, b = index of the second child; leaf: a = -1 - begin, b = end
+  };
   Matrix3Xf sorted;
   std::vector<int> original;  // slot -> caller's id
   std::vector<int> slot;      // caller's id -> slot
-  CloudAdaptor adaptor;
-  Tree tree;
-  Impl(const Matrix3Xf& pts, int leaf)
-      : sorted(pts), adaptor{sorted}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(static_cast<size_t>(leaf))) {
+  std::vector<Node> nodes;
+  std::vector<float> x, y, z;  // sorted's rows, padded with NaN to a whole block past the end
+  Eigen::Vector3f lo, hi;      // bounding box
+
+  Impl(const Matrix3Xf& pts, int leaf) : sorted(pts) {
+    CloudAdaptor adaptor{pts};
+    Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(static_cast<size_t>(leaf)));
     tree.buildIndex();
     original.assign(tree.vAcc.begin(), tree.vAcc.end());
     slot.resize(original.size());
-    for (size_t j = 0; j < original.size(); ++j) {
+    const size_t n = original.size();
+    for (Eigen::Index r = 0; r < 3; ++r) (r == 0 ? x : r == 1 ? y : z).assign(n + kBlock, std::numeric_limits<float>::quiet_NaN());
+    for (size_t j = 0; j < n; ++j) {
       slot[static_cast<size_t>(original[j])] = static_cast<int>(j);
       sorted.col(static_cast<Index>(j)) = pts.col(original[j]);
-      tree.vAcc[j] = static_cast<int>(j);
+      x[j] = sorted(0, static_cast<Index>(j));
+      y[j] = sorted(1, static_cast<Index>(j));
+      z[j] = sorted(2, static_cast<Index>(j));
+    }
+    if (n > 0) {
+      copy_node(tree.root_node);
+      lo = sorted.rowwise().minCoeff();
+      hi = sorted.rowwise().maxCoeff();
+    }
+  }
+
+  int copy_node(const Tree::Node* node) {
+    const int me = static_cast<int>(nodes.size());
+    nodes.emplace_back();
+    if (node->child1 == nullptr && node->child2 == nullptr) {
+      nodes[static_cast<size_t>(me)] = {0, 0, -1 - static_cast<int>(node->node_type.lr.left), static_cast<int>(node->node_type.lr.right)};
+      return me;
+    }
+    copy_node(node->child1);
+    const int second = copy_node(node->child2);
+    nodes[static_cast<size_t>(me)] = {node->node_type.sub.divlow, node->node_type.sub.divhigh, node->node_type.sub.divfeat, second};
+    return me;
+  }
+
+  template <class Result>
+  void search(const float* q, Result& result) const {
+    if (nodes.empty()) return;
+    float off[3], mind = 0;
+    for (int d = 0; d < 3; ++d) {
+      const float o = q[d] < lo[d] ? q[d] - lo[d] : q[d] > hi[d] ? q[d] - hi[d] : 0.f;
+      off[d] = o * o;
+      mind += off[d];
+    }
+    walk(q, 0, mind, off, result);
+  }
+
+  template <class Result>
+  void walk(const float* q, int at, float mind, float* off, Result& result) const {
+    const Node& n = nodes[static_cast<size_t>(at)];
+    if (n.a < 0) return scan(q, -1 - n.a, n.b, result);
+    const int dim = n.a;
+    const float d1 = q[dim] - n.lo, d2 = q[dim] - n.hi;
+    const bool left = d1 + d2 < 0;
+    const float cut = left ? d2 * d2 : d1 * d1;
+    walk(q, left ? at + 1 : n.b, mind, off, result);
+    const float old = off[dim];
+    mind += cut - old;
+    if (mind <= result.worstDist()) {
+      off[dim] = cut;
+      walk(q, left ? n.b : at + 1, mind, off, result);
+      off[dim] = old;
+    }
+  }
+
+  template <class Result>
+  void scan(const float* q, int begin, int end, Result& result) const {
+    using Block = Eigen::Array<float, kBlock, 1>;
+    for (int j0 = begin; j0 < end; j0 += kBlock) {
+      const Block dx = Eigen::Map<const Block>(x.data() + j0) - q[0];
+      const Block dy = Eigen::Map<const Block>(y.data() + j0) - q[1];
+      const Block dz = Eigen::Map<const Block>(z.data() + j0) - q[2];
+      const Block d = dx * dx + dy * dy + dz * dz;
+      if (!(d < result.worstDist()).any()) continue;
+      for (int u = 0; u < kBlock && j0 + u < end; ++u)
+        if (d[u] < result.worstDist()) result.addPoint(d[u], j0 + u);
     }
   }
 };
@@ -111,7 +188,7 @@ int KdTree::knn(const float* q, int k, int* ids, float* d2, float max_dist2) con
     return 0;
   }
   BoundedKnn result(k, ids, d2, max_dist2);
-  impl_->tree.findNeighbors(result, q, nanoflann::SearchParams());
+  impl_->search(q, result);
   return finish(k, ids, d2, impl_->original);
 }
 
@@ -124,7 +201,7 @@ int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int
   for (int s = 0; s < n; ++s)
     slots[s] = seeds[s] >= 0 && seeds[s] < size() ? impl_->slot[static_cast<size_t>(seeds[s])] : -1;
   BoundedKnn result(k, ids, d2, candidate_bound(impl_->sorted, q, slots, n, max_dist2));
-  impl_->tree.findNeighbors(result, q, nanoflann::SearchParams());
+  impl_->search(q, result);
   return finish(k, ids, d2, impl_->original);
 }
 
@@ -137,7 +214,7 @@ void KdTree::knn_all(int k, int* ids, float* dists2, float max_dist2) const {
     const float* q = t.sorted.col(s).data();
     const Index at = static_cast<Index>(t.original[static_cast<size_t>(s)]) * k;
     BoundedKnn result(k, ids + at, dists2 + at, candidate_bound(t.sorted, q, prev.data(), k, max_dist2));
-    t.tree.findNeighbors(result, q, nanoflann::SearchParams());
+    t.search(q, result);
     std::copy(ids + at, ids + at + k, prev.begin());
     finish(k, ids + at, dists2 + at, t.original);
   }

@@ -10,7 +10,7 @@ namespace robicp {
 
 class KdTree {
  public:
-  explicit KdTree(Matrix3Xf points, int leaf_size = 10);
+  explicit KdTree(Matrix3Xf points, int leaf_size = 16);
   ~KdTree();
   KdTree(const KdTree&) = delete;
   KdTree& operator=(const KdTree&) = delete;
