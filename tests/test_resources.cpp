@@ -84,12 +84,13 @@ TEST(Resources, TwoGigabyteFileIsRefusedWithAMemoryMessage) {
 }
 
 // The default pipeline starts with SurfaceNormal (20 neighbours per point: about 3 GiB for 10 M points):
-// refused before it runs, naming the filter and the size, with the advice to subsample first.
+// under a 2.5 GiB budget it is refused before it runs, naming the filter and the size, with the advice to
+// subsample first.
 TEST(Resources, TenMillionPointReadingIsRefusedBeforeTheFilterThatWouldNotFit) {
   const PointCloud reading = ten_million_room_points();
   const PointCloud reference = test::make_room(20000, 5);
   const Icp icp(default_pipeline());
-  const Budget budget("1500M");
+  const Budget budget("2500M");
   const std::string msg = memory_error_of([&] { icp(reading, reference, Eigen::Isometry3d::Identity(), 1); });
   EXPECT_NE(msg.find("SurfaceNormalDataPointsFilter on 10000000 points needs about"), std::string::npos) << msg;
   EXPECT_NE(msg.find("subsample the cloud first"), std::string::npos) << msg;
@@ -106,7 +107,7 @@ TEST(Resources, TenMillionPointReadingIsProcessedWhenSubsampledFirst) {
   const std::string list = "readingDataPointsFilters:\n";
   yaml.insert(yaml.find(list) + list.size(), "  - RandomSamplingDataPointsFilter: {prob: 0.005}\n");
   const Icp icp(parse_pipeline(yaml, "subsample-first"));
-  const Budget budget("1500M");
+  const Budget budget("2500M");  // less than SurfaceNormal needs on all 10 M points (above), with room for ASan
   const Result r = icp(reading, reference, Eigen::Isometry3d::Identity(), 1);
   EXPECT_EQ(r.status, Status::Converged) << r.message;
   EXPECT_LT(test::translation_error(truth, r.transform), 0.01);
