@@ -24,16 +24,13 @@ using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<fl
 // within (so the search prunes from the first node).
 class BoundedKnn {
  public:
-  using DistanceType = float;
-  using IndexType = int;
   BoundedKnn(int k, int* ids, float* d2, float bound) : k_(k), ids_(ids), d2_(d2) {
     std::fill(ids_, ids_ + k_, -1);
     std::fill(d2_, d2_ + k_, bound);
   }
-  // Inserts (dist, id) keeping the k best sorted. The tree checks a leaf against the bound it had on
-  // entering the leaf, so an offer may be worse than the current k-th.
-  bool addPoint(float dist, int id) {
-    if (dist > d2_[k_ - 1] || (dist == d2_[k_ - 1] && ids_[k_ - 1] != -1)) return true;
+  // Inserts (dist, id), closer than the current k-th (the only offers a leaf scan makes), keeping the k
+  // best sorted.
+  void addPoint(float dist, int id) {
     int i = k_ - 1;
     for (; i > 0 && d2_[i - 1] > dist; --i) {
       d2_[i] = d2_[i - 1];
@@ -41,10 +38,8 @@ class BoundedKnn {
     }
     d2_[i] = dist;
     ids_[i] = id;
-    return true;
   }
   float worstDist() const { return d2_[k_ - 1]; }
-  bool full() const { return ids_[k_ - 1] != -1; }
 
  private:
   int k_;
@@ -65,40 +60,37 @@ float candidate_bound(const Matrix3Xf& pts, const float* q, const int* cand, int
 }  // namespace
 
 // nanoflann builds the tree; searches walk a compact copy of it: nodes in depth-first order (the first child
-// follows its parent) of 16 bytes, points in leaf order as x, y, z arrays scanned 8 at a time. Same walk as
-// nanoflann's searchLevel (incremental distance to the cell, nearer child first, strict offers against the
-// current k-th), so the same answers, without the adaptor's indirections. Ids are mapped back to the caller's order at the boundary.
+// follows its parent) of 16 bytes, points in leaf order ("slots") as x, y, z arrays scanned 8 at a time.
+// Same walk as nanoflann's searchLevel (incremental distance to the cell, nearer child first, strict offers
+// against the current k-th), so the same answers, without the adaptor's indirections. Slots are mapped back
+// to the caller's ids at the boundary.
 struct KdTree::Impl {
   struct Node {
     float lo, hi;  // the children's extents along dim: left child <= lo, right child >= hi
     int a, b;      // internal: a = dim, b = index of the second child; leaf: a = -1 - begin, b = end
   };
-  Matrix3Xf sorted;
-  std::vector<int> original;  // slot -> caller's id
-  std::vector<int> slot;      // caller's id -> slot
+  std::vector<int> original;   // slot -> caller's id
   std::vector<Node> nodes;
-  std::vector<float> x, y, z;  // sorted's rows, padded with NaN to a whole block past the end
+  std::vector<float> x, y, z;  // coordinates by slot, padded with NaN to a whole block past the end
   Eigen::Vector3f lo, hi;      // bounding box
 
-  Impl(const Matrix3Xf& pts, int leaf) : sorted(pts) {
+  Impl(const Matrix3Xf& pts, int leaf) {
     CloudAdaptor adaptor{pts};
     Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(static_cast<size_t>(leaf)));
     tree.buildIndex();
     original.assign(tree.vAcc.begin(), tree.vAcc.end());
-    slot.resize(original.size());
     const size_t n = original.size();
-    for (Eigen::Index r = 0; r < 3; ++r) (r == 0 ? x : r == 1 ? y : z).assign(n + kBlock, std::numeric_limits<float>::quiet_NaN());
+    for (std::vector<float>* row : {&x, &y, &z}) row->assign(n + kBlock, std::numeric_limits<float>::quiet_NaN());
     for (size_t j = 0; j < n; ++j) {
-      slot[static_cast<size_t>(original[j])] = static_cast<int>(j);
-      sorted.col(static_cast<Index>(j)) = pts.col(original[j]);
-      x[j] = sorted(0, static_cast<Index>(j));
-      y[j] = sorted(1, static_cast<Index>(j));
-      z[j] = sorted(2, static_cast<Index>(j));
+      const auto p = pts.col(original[j]);
+      x[j] = p.x();
+      y[j] = p.y();
+      z[j] = p.z();
     }
     if (n > 0) {
       copy_node(tree.root_node);
-      lo = sorted.rowwise().minCoeff();
-      hi = sorted.rowwise().maxCoeff();
+      lo = pts.rowwise().minCoeff();
+      hi = pts.rowwise().maxCoeff();
     }
   }
 
@@ -196,11 +188,10 @@ int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int
                        float max_dist2) const {
   if (k <= 0) return 0;
   if (size() == 0 || n_seeds < k) return knn(q, k, ids, d2, max_dist2);
-  int slots[64];
+  int valid[64];
   const int n = std::min(k, 64);
-  for (int s = 0; s < n; ++s)
-    slots[s] = seeds[s] >= 0 && seeds[s] < size() ? impl_->slot[static_cast<size_t>(seeds[s])] : -1;
-  BoundedKnn result(k, ids, d2, candidate_bound(impl_->sorted, q, slots, n, max_dist2));
+  for (int s = 0; s < n; ++s) valid[s] = seeds[s] >= 0 && seeds[s] < size() ? seeds[s] : -1;
+  BoundedKnn result(k, ids, d2, candidate_bound(points_, q, valid, n, max_dist2));
   impl_->search(q, result);
   return finish(k, ids, d2, impl_->original);
 }
@@ -208,15 +199,16 @@ int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int
 void KdTree::knn_all(int k, int* ids, float* dists2, float max_dist2) const {
   if (k <= 0) return;
   const Impl& t = *impl_;
-  std::vector<int> prev(static_cast<size_t>(k), -1);  // last query's answer, in slots
-  for (Index s = 0; s < size(); ++s) {
+  std::vector<int> prev(static_cast<size_t>(k), -1);  // last query's answer
+  for (size_t s = 0; s < t.original.size(); ++s) {
     // Leaf order: consecutive queries are neighbours, so the last answer bounds this search from the start.
-    const float* q = t.sorted.col(s).data();
-    const Index at = static_cast<Index>(t.original[static_cast<size_t>(s)]) * k;
-    BoundedKnn result(k, ids + at, dists2 + at, candidate_bound(t.sorted, q, prev.data(), k, max_dist2));
+    const int id = t.original[s];
+    const float* q = points_.col(id).data();
+    const Index at = static_cast<Index>(id) * k;
+    BoundedKnn result(k, ids + at, dists2 + at, candidate_bound(points_, q, prev.data(), k, max_dist2));
     t.search(q, result);
-    std::copy(ids + at, ids + at + k, prev.begin());
     finish(k, ids + at, dists2 + at, t.original);
+    std::copy(ids + at, ids + at + k, prev.begin());
   }
 }
 
