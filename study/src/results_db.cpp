@@ -59,10 +59,11 @@ struct Stmt {
   ~Stmt() { sqlite3_finalize(s); }
 };
 
-// SQLite's message with the system's reason when there is one ("disk I/O error (File too large)").
-std::string sqlite_error(sqlite3* db) {
+// SQLite's message (or `message`, sqlite3_exec's) with the system's reason when there is one ("disk I/O
+// error (File too large)").
+std::string sqlite_error(sqlite3* db, const char* message = nullptr) {
   if (!db) return "out of memory";
-  std::string msg = sqlite3_errmsg(db);
+  std::string msg = message ? message : sqlite3_errmsg(db);
   const int sys = sqlite3_system_errno(db);
   if (sys != 0) msg += std::string(" (") + std::strerror(sys) + ")";
   const int code = sqlite3_errcode(db) & 0xff;
@@ -121,9 +122,8 @@ ResultsDb::~ResultsDb() { sqlite3_close(db_); }
 void ResultsDb::exec(const char* sql) const {
   char* err = nullptr;
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
-    std::string msg = err ? err : sqlite3_errmsg(db_);
+    const std::string msg = sqlite_error(db_, err);
     sqlite3_free(err);
-    if (sqlite3_system_errno(db_) != 0) msg += std::string(" (") + std::strerror(sqlite3_system_errno(db_)) + ")";
     throw Error(path_ + ": SQLite: " + msg);
   }
 }

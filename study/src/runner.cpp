@@ -23,6 +23,16 @@ namespace {
 std::atomic<bool> g_stop{false};  // set by SIGINT/SIGTERM: finish the registrations in flight, commit, return
 extern "C" void on_signal(int) { g_stop = true; }
 
+// SIGINT/SIGTERM stop the run gracefully while it lives; the previous handlers come back however it ends.
+struct StopOnSignals {
+  using Handler = void (*)(int);
+  Handler old_int = std::signal(SIGINT, on_signal), old_term = std::signal(SIGTERM, on_signal);
+  ~StopOnSignals() {
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+  }
+};
+
 // One Icp per configuration: the plan's pipeline with its outlier stage replaced.
 std::vector<std::unique_ptr<Icp>> make_icps(const Plan& plan) {
   const Pipeline base = plan.options().config.empty() ? default_pipeline() : load_pipeline(plan.options().config);
@@ -121,7 +131,7 @@ RunSummary run_study(const Plan& plan, const RunOptions& opt) {
   }
 
   g_stop = false;
-  auto old_int = std::signal(SIGINT, on_signal), old_term = std::signal(SIGTERM, on_signal);
+  const StopOnSignals signals;
   const int threads = opt.threads > 0 ? opt.threads : default_threads();
   Progress bar("study", sum.total, sum.already);
   for (size_t s = 0; s < selected.size() && !g_stop; ++s) {
@@ -178,16 +188,12 @@ RunSummary run_study(const Plan& plan, const RunOptions& opt) {
       g_stop = true;
       for (auto& th : pool)
         if (th.joinable()) th.join();
-      std::signal(SIGINT, old_int);
-      std::signal(SIGTERM, old_term);
       throw Error(std::string(e.what()) + "\n" + std::to_string(db.count()) +
                   " registrations stored before are kept; free space and run the same command again to go on");
     }
     if (failure) std::rethrow_exception(failure);
   }
   if (opt.progress) bar.finish();
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;
 }
