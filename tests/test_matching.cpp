@@ -77,15 +77,32 @@ TEST(KdTree, SeededSearchIsExact) {
   for (Index q = 0; q < queries.cols(); ++q) {
     int seeds[k], ids[k], ref_ids[k];
     float d2[k], ref_d2[k];
-    // Stale seeds: random ids, including a duplicate and an invalid one.
+    // Stale seeds: random ids, including a duplicate, and an invalid one every other query (a repeated id is
+    // one point: it must not count twice towards the k that bound the search).
     seeds[0] = static_cast<int>(rng.uniform(0, 3000));
     seeds[1] = seeds[0];
-    seeds[2] = -1;
+    seeds[2] = q % 2 ? -1 : static_cast<int>(rng.uniform(0, 3000));
     tree.knn_seeded(queries.col(q).data(), k, seeds, k, ids, d2);
     tree.knn(queries.col(q).data(), k, ref_ids, ref_d2);
     for (int j = 0; j < k; ++j) EXPECT_FLOAT_EQ(d2[j], ref_d2[j]);
     EXPECT_NE(ids[0], ids[1]);
     EXPECT_NE(ids[1], ids[2]);
+  }
+}
+
+// Seeds that are the true first and second neighbours, the first one twice: two points bound only the second
+// neighbour, so the search must not stop at that radius and lose the third.
+TEST(KdTree, RepeatedSeedsDoNotTightenTheBound) {
+  const Matrix3Xf pts = random_points(3000, 7, 5.f);
+  const KdTree tree(pts);
+  const Matrix3Xf queries = random_points(100, 8, 5.f);
+  for (Index q = 0; q < queries.cols(); ++q) {
+    int ref_ids[3], ids[3];
+    float ref_d2[3], d2[3];
+    tree.knn(queries.col(q).data(), 3, ref_ids, ref_d2);
+    const int seeds[3] = {ref_ids[0], ref_ids[0], ref_ids[1]};
+    ASSERT_EQ(tree.knn_seeded(queries.col(q).data(), 3, seeds, 3, ids, d2), 3);
+    for (int j = 0; j < 3; ++j) EXPECT_FLOAT_EQ(d2[j], ref_d2[j]);
   }
 }
 

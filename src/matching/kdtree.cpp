@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <nanoflann.hpp>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace robicp {
 
@@ -48,11 +51,12 @@ class BoundedKnn {
 };
 
 // A bound just above the largest of the candidates' squared distances (float rounding margin), capped.
+// Only n distinct points bound the n-th neighbour: an invalid or repeated id gives no bound.
 float candidate_bound(const Matrix3Xf& pts, const float* q, const int* cand, int n, float cap) {
   const Eigen::Map<const Eigen::Vector3f> qv(q);
   float worst = 0;
   for (int j = 0; j < n; ++j) {
-    if (cand[j] < 0) return cap;  // fewer than k candidates: no bound
+    if (cand[j] < 0 || std::find(cand, cand + j, cand[j]) != cand + j) return cap;
     worst = std::max(worst, (pts.col(cand[j]) - qv).squaredNorm());
   }
   return std::min(cap, worst * (1 + 1e-5f) + std::numeric_limits<float>::min());
@@ -137,18 +141,44 @@ struct KdTree::Impl {
     }
   }
 
+  // Offers the points of slots [begin, end) closer than the current k-th, 8 at a time: distances in SIMD, a
+  // bit mask of the lanes below the bound, then only those lanes (re-tested: the bound shrinks as they go in).
   template <class Result>
   void scan(const float* q, int begin, int end, Result& result) const {
+#if defined(__SSE2__)
+    const __m128 qx = _mm_set1_ps(q[0]), qy = _mm_set1_ps(q[1]), qz = _mm_set1_ps(q[2]);
+    auto dist = [&](int j) {  // (dx^2 + dy^2) + dz^2, the order of the scalar formula
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(x.data() + j), qx);
+      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(y.data() + j), qy);
+      const __m128 dz = _mm_sub_ps(_mm_loadu_ps(z.data() + j), qz);
+      return _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+    };
+    alignas(16) float d[kBlock];
+    for (int j0 = begin; j0 < end; j0 += kBlock) {
+      const __m128 lo = dist(j0), hi = dist(j0 + 4);
+      const __m128 bound = _mm_set1_ps(result.worstDist());
+      unsigned mask = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(lo, bound)) |
+                                            (_mm_movemask_ps(_mm_cmplt_ps(hi, bound)) << 4));
+      if (end - j0 < kBlock) mask &= (1u << (end - j0)) - 1;  // the next leaf's points follow
+      if (mask == 0) continue;
+      _mm_store_ps(d, lo);
+      _mm_store_ps(d + 4, hi);
+      for (; mask != 0; mask &= mask - 1) {
+        const int u = __builtin_ctz(mask);
+        if (d[u] < result.worstDist()) result.addPoint(d[u], j0 + u);
+      }
+    }
+#else
     using Block = Eigen::Array<float, kBlock, 1>;
     for (int j0 = begin; j0 < end; j0 += kBlock) {
       const Block dx = Eigen::Map<const Block>(x.data() + j0) - q[0];
       const Block dy = Eigen::Map<const Block>(y.data() + j0) - q[1];
       const Block dz = Eigen::Map<const Block>(z.data() + j0) - q[2];
       const Block d = dx * dx + dy * dy + dz * dz;
-      if (!(d < result.worstDist()).any()) continue;
       for (int u = 0; u < kBlock && j0 + u < end; ++u)
         if (d[u] < result.worstDist()) result.addPoint(d[u], j0 + u);
     }
+#endif
   }
 };
 

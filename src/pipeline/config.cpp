@@ -21,7 +21,7 @@ Registries make_registries() {
                           int_param("searchType", 1, "accepted for libpointmatcher configs; ignored", 0, 2),
                           double_param("maxDist", std::numeric_limits<double>::infinity(),
                                        "matches farther than this (m) are dropped", 0, std::numeric_limits<double>::infinity(), true),
-                          int_param("leafSize", 16, "kd-tree leaf size (points per leaf at most)", 1, 1000)}};
+                          int_param("leafSize", 64, "kd-tree leaf size (points per leaf at most)", 1, 1000)}};
   return r;
 }
 

@@ -19,7 +19,7 @@ namespace robicp {
 struct MatcherOptions {
   int knn = 1;                                          // matches per reading point (the paper: 3)
   float max_dist = std::numeric_limits<float>::infinity();  // matches farther than this are dropped
-  int leaf_size = 16;                                   // kd-tree leaf size (16: fastest here, bench_stages)
+  int leaf_size = 64;                                   // kd-tree leaf size (64: fastest end to end, bench_register)
 };
 
 struct Pipeline {
