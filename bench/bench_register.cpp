@@ -1,5 +1,5 @@
 // Speed of `register` with the paper's Table II pipeline + Cauchy MAD, one thread, on the real scans.
-// Run: build/bench/bench_register --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Run: build/bench/bench_register (each registration benchmark: 2 rounds of the same 16 perturbed starts)
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -87,10 +87,12 @@ void BM_FilterReading(benchmark::State& state, const std::string& name) {
 }
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_RegisterEndToEnd, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RegisterEndToEnd, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RegisterReusedReference, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RegisterReusedReference, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond);
+// Registrations run a whole number of times over the 16 starts, so every run averages the same registrations.
+constexpr int kRounds = 2 * 16;
+BENCHMARK_CAPTURE(BM_RegisterEndToEnd, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
+BENCHMARK_CAPTURE(BM_RegisterEndToEnd, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
+BENCHMARK_CAPTURE(BM_RegisterReusedReference, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
+BENCHMARK_CAPTURE(BM_RegisterReusedReference, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
 BENCHMARK_CAPTURE(BM_FilterReference, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FilterReading, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
