@@ -30,27 +30,23 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
   searched_ = 0;
   for (Index i = 0; i < n; ++i) {
     const float* q = queries.col(i).data();
-    if (first || !reuse(q, i)) {
-      search(q, i, !first);
+    float bound = kInf;  // squared distance that the tracked set's members are all within, now
+    if (first || !reuse(q, i, bound)) {
+      search(q, i, bound);
       ++searched_;
     }
   }
 }
 
-void TrackedKnn::search(const float* q, Index i, bool seeded) {
+void TrackedKnn::search(const float* q, Index i, float bound) {
   int* t_ids = tracked_ids_.data() + i * kk_;
   float* t_d = tracked_d_.data() + i * kk_;
   // Searched a guard band beyond max_dist, so a query with no neighbour in range still learns how far
   // the nearest outsider is and can skip the tree while it moves less than that.
   const float reach = max_dist_ * kReach;
-  const float max_d2 = reach * reach;
-  if (seeded) {
-    int seeds[kMaxTracked];
-    std::copy(t_ids, t_ids + kk_, seeds);
-    tree_.knn_seeded(q, kk_, seeds, kk_, t_ids, t_d, max_d2);
-  } else {
-    tree_.knn(q, kk_, t_ids, t_d, max_d2);
-  }
+  // The members' new distances bound the kk-th neighbour (kk distinct points are within), so the search
+  // prunes from the first node.
+  tree_.knn(q, kk_, t_ids, t_d, std::min(reach * reach, bound));
   anchors_.col(i) = Eigen::Map<const Eigen::Vector3f>(q);
   const float in_range2 = max_dist_ * max_dist_;
   for (int j = 0; j < k_; ++j) {
@@ -62,7 +58,7 @@ void TrackedKnn::search(const float* q, Index i, bool seeded) {
 }
 
 // The members' new distances; true (and the answer written) if no outsider can have come closer.
-bool TrackedKnn::reuse(const float* q, Index i) {
+bool TrackedKnn::reuse(const float* q, Index i, float& bound) {
   const Eigen::Map<const Eigen::Vector3f> p(q);
   const float moved = (p - anchors_.col(i)).norm();
   const int* t_ids = tracked_ids_.data() + i * kk_;
@@ -87,6 +83,8 @@ bool TrackedKnn::reuse(const float* q, Index i) {
     ids[pos] = t_ids[j];
     d2[pos] = dist;
   }
+  // Just above the farthest member (float rounding margin), so a search bounded by it finds them all.
+  if (members == kk_) bound = d2[kk_ - 1] * (1 + 1e-5f) + std::numeric_limits<float>::min();
   const int have = std::min(members, k_);
   const float kth = have > 0 ? std::sqrt(d2[have - 1]) : 0.f;
   // Float rounding margin: never claim a tie is resolved.

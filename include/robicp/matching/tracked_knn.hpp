@@ -29,8 +29,8 @@ class TrackedKnn {
   Index searched() const { return searched_; }
 
  private:
-  void search(const float* q, Index i, bool seeded);
-  bool reuse(const float* q, Index i);
+  void search(const float* q, Index i, float bound);
+  bool reuse(const float* q, Index i, float& bound);
 
   const KdTree& tree_;
   int k_, kk_;        // matches kept; neighbours tracked (k + 1 when the tree has them)
