@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "robicp/matching/kdtree.hpp"
@@ -93,7 +94,7 @@ struct Outputs {
 
 // Each normal replaced by the mean of its neighbours' (itself included), flipped to agree with it, re-normalised
 // (libpointmatcher's smoothNormals, computed from the unsmoothed normals so the result is order-independent).
-Matrix3Xf smooth(const Matrix3Xf& normals, const std::vector<int>& ids, int k) {
+Matrix3Xf smooth(const Matrix3Xf& normals, const int* ids, int k) {
   Matrix3Xf out(3, normals.cols());
   for (Index i = 0; i < normals.cols(); ++i) {
     Eigen::Vector3f sum = Eigen::Vector3f::Zero();
@@ -105,6 +106,27 @@ Matrix3Xf smooth(const Matrix3Xf& normals, const std::vector<int>& ids, int k) {
     out.col(i) = len > 0 ? Eigen::Vector3f(sum / len) : sum;
   }
   return out;
+}
+
+// Uninitialised per-thread buffers for the neighbourhoods, kept between calls: a fresh 4 MB pair (25 k points,
+// k = 20) cost ~18 % of the filter in zeroing and page faults (perf). Only buffers up to kKeep bytes are kept.
+// One buffer per type and thread: a caller holds at most one of each at a time.
+template <class T>
+T* scratch(size_t n) {
+  constexpr size_t kKeep = size_t(64) << 20;
+  thread_local std::unique_ptr<T[]> kept;
+  thread_local size_t kept_size = 0;
+  thread_local std::unique_ptr<T[]> big;  // above kKeep: freed by the next call
+  big.reset();
+  if (n * sizeof(T) > kKeep) {
+    big.reset(new T[n]);
+    return big.get();
+  }
+  if (n > kept_size) {
+    kept.reset(new T[n]);
+    kept_size = n;
+  }
+  return kept.get();
 }
 
 }  // namespace
@@ -119,12 +141,12 @@ void SurfaceNormalFilter::apply(PointCloud& cloud, Rng&) const {
   const bool eigen = o_.keep_normals || o_.keep_eigen_values || o_.keep_eigen_vectors;
   const float max_d2 = std::isinf(o_.max_dist) ? o_.max_dist : o_.max_dist * o_.max_dist;
   const KdTree tree(cloud.points);
-  std::vector<int> ids(static_cast<size_t>(k * n_pts));  // every neighbourhood: smoothing and matchedIds use them
-  std::vector<float> d2(static_cast<size_t>(k * n_pts));
-  tree.knn_all(k, ids.data(), d2.data(), max_d2);
+  int* ids = scratch<int>(static_cast<size_t>(k * n_pts));  // every neighbourhood: smoothing and matchedIds use them
+  float* d2 = scratch<float>(static_cast<size_t>(k * n_pts));
+  tree.knn_all(k, ids, d2, max_d2);
   Outputs out(o_, n_pts);
   for (Index i = 0; i < n_pts; ++i) {
-    int* nn = ids.data() + i * k;
+    int* nn = ids + i * k;
     const int n = compact(nn, k);
     Pca pca;
     if (n > 0)
@@ -139,7 +161,7 @@ void SurfaceNormalFilter::apply(PointCloud& cloud, Rng&) const {
   if (o_.keep_eigen_vectors) cloud.set_descriptor("eigVectors", std::move(out.eig_vectors));
   if (o_.keep_mean_dist) cloud.set_descriptor("meanDists", std::move(out.mean_dists));
   if (o_.keep_matched_ids)
-    cloud.set_descriptor("matchedIds", Eigen::Map<const Eigen::MatrixXi>(ids.data(), k, n_pts).cast<float>());
+    cloud.set_descriptor("matchedIds", Eigen::Map<const Eigen::MatrixXi>(ids, k, n_pts).cast<float>());
 }
 
 }  // namespace robicp
