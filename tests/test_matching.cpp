@@ -106,6 +106,19 @@ TEST(KdTree, RepeatedSeedsDoNotTightenTheBound) {
   }
 }
 
+// More seeds than the seeded search keeps (64): the first 64 bound only the 64th neighbour, not the k-th.
+TEST(KdTree, SeededSearchBeyondSixtyFourNeighboursIsExact) {
+  const Matrix3Xf pts = random_points(3000, 9, 5.f);
+  const KdTree tree(pts);
+  const int k = 65;
+  std::vector<int> ref_ids(k), ids(k);
+  std::vector<float> ref_d2(k), d2(k);
+  const Eigen::Vector3f q(0.1f, -0.2f, 0.3f);
+  tree.knn(q.data(), k, ref_ids.data(), ref_d2.data());
+  ASSERT_EQ(tree.knn_seeded(q.data(), k, ref_ids.data(), k, ids.data(), d2.data()), k);
+  for (int j = 0; j < k; ++j) EXPECT_FLOAT_EQ(d2[j], ref_d2[j]);
+}
+
 TEST(KdTree, EmptyTreeFindsNothing) {
   const KdTree tree(Matrix3Xf(3, 0));
   const Eigen::Vector3f q(0, 0, 0);

@@ -50,16 +50,15 @@ class BoundedKnn {
   float* d2_;
 };
 
-// A bound just above the largest of the candidates' squared distances (float rounding margin), capped.
-// Only n distinct points bound the n-th neighbour: an invalid or repeated id gives no bound.
+// A bound covering the n distinct candidates' squared distances, capped; an invalid id (-1) gives no bound.
 float candidate_bound(const Matrix3Xf& pts, const float* q, const int* cand, int n, float cap) {
   const Eigen::Map<const Eigen::Vector3f> qv(q);
   float worst = 0;
   for (int j = 0; j < n; ++j) {
-    if (cand[j] < 0 || std::find(cand, cand + j, cand[j]) != cand + j) return cap;
+    if (cand[j] < 0) return cap;  // fewer than n candidates: no bound
     worst = std::max(worst, (pts.col(cand[j]) - qv).squaredNorm());
   }
-  return std::min(cap, worst * (1 + 1e-5f) + std::numeric_limits<float>::min());
+  return std::min(cap, KdTree::bound_covering(worst));
 }
 }  // namespace
 
@@ -217,11 +216,15 @@ int KdTree::knn(const float* q, int k, int* ids, float* d2, float max_dist2) con
 int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int* ids, float* d2,
                        float max_dist2) const {
   if (k <= 0) return 0;
-  if (size() == 0 || n_seeds < k) return knn(q, k, ids, d2, max_dist2);
-  int valid[64];
-  const int n = std::min(k, 64);
-  for (int s = 0; s < n; ++s) valid[s] = seeds[s] >= 0 && seeds[s] < size() ? seeds[s] : -1;
-  BoundedKnn result(k, ids, d2, candidate_bound(points_, q, valid, n, max_dist2));
+  constexpr int kMaxSeeds = 64;
+  if (size() == 0 || n_seeds < k || k > kMaxSeeds) return knn(q, k, ids, d2, max_dist2);
+  // Only k distinct valid points bound the k-th neighbour: an invalid or repeated seed voids the bound.
+  int valid[kMaxSeeds];
+  for (int s = 0; s < k; ++s) {
+    const bool ok = seeds[s] >= 0 && seeds[s] < size() && std::find(seeds, seeds + s, seeds[s]) == seeds + s;
+    valid[s] = ok ? seeds[s] : -1;
+  }
+  BoundedKnn result(k, ids, d2, candidate_bound(points_, q, valid, k, max_dist2));
   impl_->search(q, result);
   return finish(k, ids, d2, impl_->original);
 }

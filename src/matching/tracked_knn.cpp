@@ -83,8 +83,8 @@ bool TrackedKnn::reuse(const float* q, Index i, float& bound) {
     ids[pos] = t_ids[j];
     d2[pos] = dist;
   }
-  // Just above the farthest member (float rounding margin), so a search bounded by it finds them all.
-  if (members == kk_) bound = d2[kk_ - 1] * (1 + 1e-5f) + std::numeric_limits<float>::min();
+  // The kk members (distinct: one search's answer) bound the kk-th neighbour.
+  if (members == kk_) bound = KdTree::bound_covering(d2[kk_ - 1]);
   const int have = std::min(members, k_);
   const float kth = have > 0 ? std::sqrt(d2[have - 1]) : 0.f;
   // Float rounding margin: never claim a tie is resolved.

@@ -23,6 +23,10 @@ class KdTree {
   int knn(const float* query, int k, int* ids, float* dists2,
           float max_dist2 = std::numeric_limits<float>::infinity()) const;
 
+  // A search bound just above squared distance d2 (float rounding margin), so that a search bounded by it
+  // still finds every point at d2.
+  static float bound_covering(float d2) { return d2 * (1 + 1e-5f) + std::numeric_limits<float>::min(); }
+
   // As knn, but seeded with candidate ids (e.g. last iteration's matches): the search starts with
   // their distances as its bound, so it prunes from the first node. Exact: same result as knn.
   int knn_seeded(const float* query, int k, const int* seed_ids, int n_seeds, int* ids, float* dists2,
