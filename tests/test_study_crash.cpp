@@ -27,15 +27,17 @@ using robicp::test::fresh_path;
 namespace {
 
 // `robicp study run` on a small plan (1 environment, 2 pairs, 6 configurations, 128 perturbations).
-// `in_child` runs in the child before exec (limits, another user); stderr goes to `err` (or /dev/null).
-pid_t start_study(const std::string& db, const std::function<void()>& in_child = {}, const std::string& err = "") {
+// `in_child` runs in the child before exec (limits, another user); stderr goes to `err` (or /dev/null); `cli` is
+// the robicp executable.
+pid_t start_study(const std::string& db, const std::function<void()>& in_child = {}, const std::string& err = "",
+                  const std::string& cli = ROBICP_CLI) {
   const pid_t pid = fork();
   if (pid == 0) {
     const int null = ::open("/dev/null", O_WRONLY);
     dup2(null, 1);
     dup2(err.empty() ? null : ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
     if (in_child) in_child();
-    execl(ROBICP_CLI, ROBICP_CLI, "study", "run", "--preset", "smoke", "--source", "sim:structured", "--filter", "L2",
+    execl(cli.c_str(), cli.c_str(), "study", "run", "--preset", "smoke", "--source", "sim:structured", "--filter", "L2",
           "--filter", "Cauchy MAD", "--filter", "Var. Trim.", "--perturbations", "128", "--db", db.c_str(),
           "--no-progress", "-j", "2", static_cast<char*>(nullptr));
     _exit(127);
@@ -144,11 +146,17 @@ TEST(StudyCrash, ReadOnlyDirectoryIsRefusedBeforeWork) {
                                         std::filesystem::perms::others_read | std::filesystem::perms::others_exec);
   // temp_dir() must be searchable by the unprivileged user the child becomes when the test runs as root.
   std::filesystem::permissions(robicp::test::temp_dir(), std::filesystem::perms::others_exec, std::filesystem::perm_options::add);
+  // ... and so must the CLI: the build tree may sit in a directory only its owner can enter (mktemp -d), so the
+  // child runs a copy from temp_dir().
+  const std::string cli = fresh_path("robicp-cli");
+  std::filesystem::copy_file(ROBICP_CLI, cli);
+  std::filesystem::permissions(cli, std::filesystem::perms::others_read | std::filesystem::perms::others_exec,
+                               std::filesystem::perm_options::add);
   const std::string err = fresh_path("read-only.err");
   const auto t0 = std::chrono::steady_clock::now();
   const int code = wait_exit(start_study(dir + "/results.db", [] {
     if (geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) _exit(126);  // root ignores permissions
-  }, err));
+  }, err, cli));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string message = read_text(err);
   ASSERT_NE(code, 126) << "could not drop root privileges";
