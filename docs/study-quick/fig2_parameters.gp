@@ -2,7 +2,7 @@ set terminal pngcairo size 1520,1075 font 'Sans,9'
 set output 'fig2_parameters.png'
 set multiplot title 'Fig. 2: median translation error vs parameter, all environments and overlaps' font 'Sans,11'
 set logscale y
-set yrange [9.985994626:1405.363471]
+set yrange [9.986495891:1405.36329]
 set grid xtics ytics mytics lc rgb '#dddddd'
 set ylabel 'median |Δt| (mm)'
 set key off
@@ -17,8 +17,8 @@ set xlabel 'k'
 set logscale x
 set format x '10^{%L}'
 unset object 1
-set object 1 rect from 0.000316227766, graph 0 to 0.1, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 0 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 1 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 1 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 1 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+set object 1 rect from 0.000316227766, graph 0 to 0.000316227766, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
+plot 'fig2_parameters.dat' index 0 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 0 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 1 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 1 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 1 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0.25,0.6604651163
 set size 0.25,0.2976744186
 set title 'Cauchy'
@@ -27,7 +27,7 @@ set logscale x
 set format x '10^{%L}'
 unset object 1
 set object 1 rect from 1e-06, graph 0 to 0.2682695795, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 2 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 3 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 3 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 3 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 2 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 2 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 3 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 3 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 3 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0.5,0.6604651163
 set size 0.25,0.2976744186
 set title 'Cauchy MAD'
@@ -36,7 +36,7 @@ set logscale x
 set format x '10^{%L}'
 unset object 1
 set object 1 rect from 1e-06, graph 0 to 0.719685673, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 4 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 4 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 5 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 5 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 5 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 4 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 4 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 5 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 5 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 5 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0.75,0.6604651163
 set size 0.25,0.2976744186
 set title 'Cauchy Berg'
@@ -45,7 +45,7 @@ set logscale x
 set format x '10^{%L}'
 unset object 1
 set object 1 rect from 1e-06, graph 0 to 0.1, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 6 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 6 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 7 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 7 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 7 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 6 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 6 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 7 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 7 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 7 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0,0.3627906977
 set size 0.25,0.2976744186
 set title 'SC MAD'
@@ -54,7 +54,7 @@ set logscale x
 set format x '10^{%L}'
 unset object 1
 set object 1 rect from 0.1, graph 0 to 1.930697729, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 8 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 8 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 9 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 9 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 9 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 8 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 8 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 9 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 9 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 9 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0.25,0.3627906977
 set size 0.25,0.2976744186
 set title 'GM MAD'
@@ -63,7 +63,7 @@ set logscale x
 set format x '10^{%L}'
 unset object 1
 set object 1 rect from 0.1, graph 0 to 1.930697729, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 10 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 10 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 11 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 11 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 11 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 10 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 10 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 11 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 11 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 11 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0.5,0.3627906977
 set size 0.25,0.2976744186
 set title 'Welsch MAD'
@@ -72,7 +72,7 @@ set logscale x
 set format x '10^{%L}'
 unset object 1
 set object 1 rect from 0.2682695795, graph 0 to 1.930697729, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 12 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 12 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 13 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 13 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 13 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 12 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 12 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 13 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 13 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 13 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0.75,0.3627906977
 set size 0.25,0.2976744186
 set title 'Tukey MAD'
@@ -81,7 +81,7 @@ set logscale x
 set format x '10^{%L}'
 unset object 1
 set object 1 rect from 0.719685673, graph 0 to 1.930697729, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 14 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 14 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 15 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 15 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 15 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 14 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 14 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 15 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 15 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 15 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0,0.06511627907
 set size 0.25,0.2976744186
 set title 'Student'
@@ -90,7 +90,7 @@ set logscale x
 set format x '10^{%L}'
 unset object 1
 set object 1 rect from 0.1, graph 0 to 100, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 16 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 16 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 17 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 17 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 17 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 16 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 16 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 17 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 17 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 17 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0.25,0.06511627907
 set size 0.25,0.2976744186
 set title 'Max. Dist.'
@@ -99,7 +99,7 @@ unset logscale x
 set format x '%g'
 unset object 1
 set object 1 rect from 0.48, graph 0 to 1.24, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 18 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 18 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 19 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 19 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 19 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 18 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 18 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 19 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 19 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 19 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0.5,0.06511627907
 set size 0.25,0.2976744186
 set title 'Trim'
@@ -108,7 +108,7 @@ unset logscale x
 set format x '%g'
 unset object 1
 set object 1 rect from 0.2000008, graph 0 to 0.6000004, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 20 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 20 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 21 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 21 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 21 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 20 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 20 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 21 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 21 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 21 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0.75,0.06511627907
 set size 0.25,0.2976744186
 set title 'Var. Trim.'
@@ -117,7 +117,7 @@ unset logscale x
 set format x '%g'
 unset object 1
 set object 1 rect from 0.8, graph 0 to 0.8, graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder
-plot 'fig2_parameters.dat' index 22 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 22 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.1997841 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9089806 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 23 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 23 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 23 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
+plot 'fig2_parameters.dat' index 22 using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index 22 using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f', 134.3572687 with lines dt 2 lw 2 lc rgb '#ff7f0e' title '', 936.9088598 with lines dt 2 lw 2 lc rgb '#7f7f7f' title '', '' index 23 using 1:($3 == 0 ? $2 : NaN) with points pt 4 ps 1.8 lw 2 lc rgb '#1f77b4', '' index 23 using 1:($3 == 1 ? $2 : NaN) with points pt 6 ps 2.4 lw 2 lc rgb '#9467bd', '' index 23 using 1:($3 == 2 ? $2 : NaN) with points pt 8 ps 3 lw 2 lc rgb '#d62728'
 set origin 0,0
 set size 1,0.06511627907
 unset title

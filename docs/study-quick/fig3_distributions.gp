@@ -11,7 +11,7 @@ set xrange [0.3:14.7]
 set xtics rotate by 50 right font 'Sans,8' nomirror
 set bmargin 9
 set lmargin 9
-set yrange [0.1850046432:16475.4144]
+set yrange [0.1849849664:16474.57916]
 set title 'structured: translation'
 set ylabel '|Δt| (mm)'
 plot 'fig3_distributions.dat' index 0 using 1:2:3:4:5:12:xtic(13) with candlesticks whiskerbars 0.5 lc rgb variable, '' index 0 using 1:6:6:6:6 with candlesticks lw 2 lc rgb 'black'
@@ -21,7 +21,7 @@ plot 'fig3_distributions.dat' index 1 using 1:2:3:4:5:12:xtic(13) with candlesti
 set title 'unstructured: translation'
 set ylabel '|Δt| (mm)'
 plot 'fig3_distributions.dat' index 2 using 1:2:3:4:5:12:xtic(13) with candlesticks whiskerbars 0.5 lc rgb variable, '' index 2 using 1:6:6:6:6 with candlesticks lw 2 lc rgb 'black'
-set yrange [0.003778386766:92.56613822]
+set yrange [0.003778388397:92.56613895]
 set title 'structured: rotation'
 set ylabel 'θ (deg)'
 plot 'fig3_distributions.dat' index 0 using 1:7:8:9:10:12:xtic(13) with candlesticks whiskerbars 0.5 lc rgb variable, '' index 0 using 1:11:11:11:11 with candlesticks lw 2 lc rgb 'black'
