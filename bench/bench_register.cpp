@@ -95,4 +95,6 @@ BENCHMARK_CAPTURE(BM_RegisterReusedReference, outdoor, std::string("outdoor"))->
 BENCHMARK_CAPTURE(BM_RegisterReusedReference, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
 BENCHMARK_CAPTURE(BM_FilterReference, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FilterReading, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FilterReference, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FilterReading, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -52,6 +52,31 @@ TEST(KdTree, MatchesBruteForce) {
   }
 }
 
+// Every k on both sides of the branch-free insertion's limit (32), on a grid where most distances tie: the
+// distances are brute force's, the ids distinct and at the distance reported for them.
+TEST(KdTree, EveryKMatchesBruteForceUnderTies) {
+  Matrix3Xf pts(3, 6 * 6 * 6);
+  for (int i = 0; i < pts.cols(); ++i) pts.col(i) << static_cast<float>(i % 6), static_cast<float>(i / 6 % 6), static_cast<float>(i / 36);
+  const KdTree tree(pts, 4);
+  const Matrix3Xf queries = random_points(40, 3, 3.f).array() + 2.5f;
+  for (int k : {1, 2, 3, 4, 5, 8, 13, 20, 31, 32, 33, 47}) {
+    for (Index q = 0; q < queries.cols() + 8; ++q) {
+      const Eigen::Vector3f at = q < queries.cols() ? Eigen::Vector3f(queries.col(q)) : Eigen::Vector3f(pts.col(q * 17));
+      std::vector<int> ids(static_cast<size_t>(k));
+      std::vector<float> d2(ids.size());
+      ASSERT_EQ(tree.knn(at.data(), k, ids.data(), d2.data()), k);
+      const auto expected = brute_knn(pts, at, k, std::numeric_limits<float>::infinity());
+      std::vector<int> sorted = ids;
+      std::sort(sorted.begin(), sorted.end());
+      ASSERT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "k " << k << ": an id twice";
+      for (int j = 0; j < k; ++j) {
+        ASSERT_FLOAT_EQ(d2[static_cast<size_t>(j)], expected[static_cast<size_t>(j)]) << "k " << k << " rank " << j;
+        ASSERT_FLOAT_EQ((pts.col(ids[static_cast<size_t>(j)]) - at).squaredNorm(), d2[static_cast<size_t>(j)]);
+      }
+    }
+  }
+}
+
 TEST(KdTree, MaxDistanceLeavesEmptySlots) {
   const Matrix3Xf pts = random_points(500, 3, 5.f);
   const KdTree tree(pts);

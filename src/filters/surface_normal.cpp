@@ -13,6 +13,10 @@ namespace robicp {
 
 namespace {
 
+// Leaf size of the neighbourhood tree: k = 20 searches scan several leaves; 32 and 64 beat 16 by 5-8 % and 8 or
+// 128 lose (BM_Filter*, session 5), fewer levels also shorten nanoflann's build.
+constexpr int kTreeLeaf = 32;
+
 // PCA of one neighbourhood, with what libpointmatcher derives from it.
 struct Pca {
   Eigen::Vector3f mean_offset = Eigen::Vector3f::Zero();  // neighbours' mean minus the point
@@ -140,7 +144,7 @@ void SurfaceNormalFilter::apply(PointCloud& cloud, Rng&) const {
   const int k = o_.knn;
   const bool eigen = o_.keep_normals || o_.keep_eigen_values || o_.keep_eigen_vectors;
   const float max_d2 = std::isinf(o_.max_dist) ? o_.max_dist : o_.max_dist * o_.max_dist;
-  const KdTree tree(cloud.points);
+  const KdTree tree(cloud.points, kTreeLeaf);
   int* ids = scratch<int>(static_cast<size_t>(k * n_pts));  // every neighbourhood: smoothing and matchedIds use them
   float* d2 = scratch<float>(static_cast<size_t>(k * n_pts));
   tree.knn_all(k, ids, d2, max_d2);

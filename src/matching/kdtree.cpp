@@ -50,6 +50,68 @@ class BoundedKnn {
   float* d2_;
 };
 
+#if defined(__SSE2__)
+// BoundedKnn's k best for k <= 32, inserted without branches: 4 lanes at a time, every lane takes
+// min(own, max(left neighbour, new)) -- the sorted array shifted right from the first lane above the new
+// distance -- and the ids follow the same lane masks. Same order as BoundedKnn (a new point goes after
+// equal ones); the element-shift loop and its mispredicted exit were ~40 % of an all-kNN walk at k = 20.
+class SimdKnn {
+ public:
+  static constexpr int kMax = 32;
+
+  SimdKnn(int k, float bound) : k_(k), vecs_((k + 3) / 4) {
+    for (int v = 0; v < vecs_; ++v) {
+      _mm_store_ps(d2_ + 4 * v, _mm_set1_ps(bound));
+      _mm_store_si128(reinterpret_cast<__m128i*>(ids_) + v, _mm_set1_epi32(-1));
+    }
+  }
+  void addPoint(float dist, int id) {
+    const __m128 d = _mm_set1_ps(dist);
+    const __m128i nid = _mm_set1_epi32(id);
+    __m128i prev_d = _mm_setzero_si128(), prev_id = _mm_setzero_si128();  // lane 0's left: 0 <= any distance
+    auto* ids = reinterpret_cast<__m128i*>(ids_);
+    for (int v = 0; v < vecs_; ++v) {
+      const __m128i own_d = _mm_load_si128(reinterpret_cast<const __m128i*>(d2_) + v), own_id = ids[v];
+      const __m128 own = _mm_castsi128_ps(own_d);
+      const __m128 left = _mm_castsi128_ps(_mm_or_si128(_mm_slli_si128(own_d, 4), _mm_srli_si128(prev_d, 12)));
+      const __m128i left_id = _mm_or_si128(_mm_slli_si128(own_id, 4), _mm_srli_si128(prev_id, 12));
+      const __m128i moves = _mm_castps_si128(_mm_cmpgt_ps(own, d));     // lanes at or after the new one
+      const __m128i shifted = _mm_castps_si128(_mm_cmpgt_ps(left, d));  // lanes after it
+      _mm_store_ps(d2_ + 4 * v, _mm_min_ps(own, _mm_max_ps(left, d)));
+      const __m128i moved_id = _mm_or_si128(_mm_and_si128(shifted, left_id), _mm_andnot_si128(shifted, nid));
+      ids[v] = _mm_or_si128(_mm_and_si128(moves, moved_id), _mm_andnot_si128(moves, own_id));
+      prev_d = own_d;
+      prev_id = own_id;
+    }
+  }
+  float worstDist() const { return d2_[k_ - 1]; }
+  void copy_to(int* ids, float* d2) const {
+    std::copy(ids_, ids_ + k_, ids);
+    std::copy(d2_, d2_ + k_, d2);
+  }
+
+ private:
+  int k_, vecs_;
+  alignas(16) float d2_[kMax];
+  alignas(16) int ids_[kMax];
+};
+#endif
+
+// The k best of a search from `bound` into ids/d2 (as slots): SimdKnn where it applies, else BoundedKnn.
+template <class Search>
+void k_best(int k, int* ids, float* d2, float bound, Search&& search) {
+#if defined(__SSE2__)
+  if (k <= SimdKnn::kMax) {
+    SimdKnn result(k, bound);
+    search(result);
+    result.copy_to(ids, d2);
+    return;
+  }
+#endif
+  BoundedKnn result(k, ids, d2, bound);
+  search(result);
+}
+
 // A bound covering the n distinct candidates' squared distances, capped; an invalid id (-1) gives no bound.
 float candidate_bound(const Matrix3Xf& pts, const float* q, const int* cand, int n, float cap) {
   const Eigen::Map<const Eigen::Vector3f> qv(q);
@@ -208,8 +270,7 @@ int KdTree::knn(const float* q, int k, int* ids, float* d2, float max_dist2) con
     std::fill_n(d2, k, std::numeric_limits<float>::infinity());
     return 0;
   }
-  BoundedKnn result(k, ids, d2, max_dist2);
-  impl_->search(q, result);
+  k_best(k, ids, d2, max_dist2, [&](auto& result) { impl_->search(q, result); });
   return finish(k, ids, d2, impl_->original);
 }
 
@@ -224,8 +285,7 @@ int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int
     const bool ok = seeds[s] >= 0 && seeds[s] < size() && std::find(seeds, seeds + s, seeds[s]) == seeds + s;
     valid[s] = ok ? seeds[s] : -1;
   }
-  BoundedKnn result(k, ids, d2, candidate_bound(points_, q, valid, k, max_dist2));
-  impl_->search(q, result);
+  k_best(k, ids, d2, candidate_bound(points_, q, valid, k, max_dist2), [&](auto& result) { impl_->search(q, result); });
   return finish(k, ids, d2, impl_->original);
 }
 
@@ -238,8 +298,8 @@ void KdTree::knn_all(int k, int* ids, float* dists2, float max_dist2) const {
     const int id = t.original[s];
     const float* q = points_.col(id).data();
     const Index at = static_cast<Index>(id) * k;
-    BoundedKnn result(k, ids + at, dists2 + at, candidate_bound(points_, q, prev.data(), k, max_dist2));
-    t.search(q, result);
+    k_best(k, ids + at, dists2 + at, candidate_bound(points_, q, prev.data(), k, max_dist2),
+           [&](auto& result) { t.search(q, result); });
     finish(k, ids + at, dists2 + at, t.original);
     std::copy(ids + at, ids + at + k, prev.begin());
   }
