@@ -61,7 +61,7 @@ TEST(KdTree, EveryKMatchesBruteForceUnderTies) {
   const Matrix3Xf queries = random_points(40, 3, 3.f).array() + 2.5f;
   for (int k : {1, 2, 3, 4, 5, 8, 13, 20, 31, 32, 33, 47}) {
     for (Index q = 0; q < queries.cols() + 8; ++q) {
-      const Eigen::Vector3f at = q < queries.cols() ? Eigen::Vector3f(queries.col(q)) : Eigen::Vector3f(pts.col(q * 17));
+      const Eigen::Vector3f at = q < queries.cols() ? Eigen::Vector3f(queries.col(q)) : Eigen::Vector3f(pts.col((q - queries.cols()) * 17));  // on grid points
       std::vector<int> ids(static_cast<size_t>(k));
       std::vector<float> d2(ids.size());
       ASSERT_EQ(tree.knn(at.data(), k, ids.data(), d2.data()), k);
