@@ -126,6 +126,34 @@ TEST(Icp, SameSeedSameResult) {
   EXPECT_EQ(a.iterations, b.iterations);
 }
 
+// A start's matches computed once and given to align change nothing, for several filters; another start's
+// are refused.
+TEST(Icp, SharedStartMatchesGiveTheSameResult) {
+  PointCloud ref = make_room(15000, 3), read = make_room(15000, 4);
+  read.normals.resize(3, 0);
+  ref.normals.resize(3, 0);
+  const Icp base(default_pipeline());
+  const auto reference = base.prepare_reference(ref);
+  const PointCloud reading = base.filter_reading(read);
+  const Eigen::Isometry3d T0 = random_transform(9, 0.5, 15);
+  const auto start = base.match_start(reading, *reference, T0);
+  for (const char* filter : {"RobustOutlierFilter: {robustFct: cauchy, tuning: 0.8, scaleEstimator: mad}",
+                             "TrimmedDistOutlierFilter: {ratio: 0.7}", "MaxDistOutlierFilter: {maxDist: 0.3}"}) {
+    Pipeline p = default_pipeline();
+    p.outlier_filters = parse_pipeline(std::string("outlierFilters:\n  - ") + filter +
+                                       "\nerrorMinimizer: PointToPlaneErrorMinimizer\n"
+                                       "transformationCheckers:\n  - CounterTransformationChecker: {maxIterationCount: 40}\n",
+                                       "test")
+                            .outlier_filters;
+    const Icp icp(p);
+    const Result alone = icp.align(reading, *reference, T0), shared = icp.align(reading, *reference, T0, start.get());
+    EXPECT_TRUE(alone.transform.matrix() == shared.transform.matrix()) << filter;
+    EXPECT_EQ(alone.iterations, shared.iterations) << filter;
+    EXPECT_LT(shared.knn_searches, alone.knn_searches) << filter;  // the start's searches were not repeated
+  }
+  EXPECT_THROW(base.align(reading, *reference, random_transform(10, 0.5, 15), start.get()), Error);
+}
+
 TEST(Icp, EmptyReadingFailsClearly) {
   const Icp icp(default_pipeline());
   const auto ref = icp.prepare_reference(make_room(5000, 1));

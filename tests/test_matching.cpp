@@ -207,3 +207,49 @@ TEST(KdTree, AllKnnMatchesPerPointQueries) {
     }
   }
 }
+
+// Queries walked as one packet get what each gets alone: every count of lanes, k on both sides of the
+// branch-free insertion's limit, bounds from none to tight, queries near and far from the cloud.
+TEST(KdTree, PacketMatchesSingleQueries) {
+  const Matrix3Xf pts = random_points(3000, 11, 5.f);
+  const KdTree tree(pts, 16);
+  const Matrix3Xf queries = random_points(400, 12, 7.f);
+  for (int k : {1, 4, 20, 32, 33}) {
+    for (int count = 1; count <= KdTree::kPacket; ++count) {
+      for (Index first = 0; first + count <= queries.cols(); first += 37) {
+        const float* q[KdTree::kPacket];
+        std::vector<std::vector<int>> ids(count, std::vector<int>(k));
+        std::vector<std::vector<float>> d2(count, std::vector<float>(k));
+        int* id_ptr[KdTree::kPacket];
+        float* d2_ptr[KdTree::kPacket];
+        float bounds[KdTree::kPacket];
+        for (int l = 0; l < count; ++l) {
+          q[l] = queries.col(first + l).data();
+          id_ptr[l] = ids[l].data();
+          d2_ptr[l] = d2[l].data();
+          bounds[l] = l % 3 == 0 ? std::numeric_limits<float>::infinity() : 0.3f * static_cast<float>(l);
+        }
+        tree.knn_packet(count, q, k, id_ptr, d2_ptr, bounds);
+        for (int l = 0; l < count; ++l) {
+          std::vector<int> alone_ids(k);
+          std::vector<float> alone_d2(k);
+          tree.knn(q[l], k, alone_ids.data(), alone_d2.data(), bounds[l]);
+          ASSERT_EQ(ids[l], alone_ids) << "k " << k << " lane " << l << " of " << count;
+          ASSERT_EQ(d2[l], alone_d2);
+        }
+      }
+    }
+  }
+}
+
+TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursClose) {
+  const Matrix3Xf pts = random_points(5000, 13, 10.f);
+  const std::vector<Index> order = spatial_order(pts);
+  std::vector<Index> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (Index i = 0; i < pts.cols(); ++i) ASSERT_EQ(sorted[static_cast<size_t>(i)], i);
+  // Consecutive points are much closer than random pairs (mean 2 * 10 * 0.66 ~ 13 m apart).
+  double step = 0;
+  for (size_t j = 1; j < order.size(); ++j) step += (pts.col(order[j]) - pts.col(order[j - 1])).norm();
+  EXPECT_LT(step / static_cast<double>(order.size() - 1), 2.0);
+}

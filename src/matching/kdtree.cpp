@@ -1,6 +1,7 @@
 #include "robicp/matching/kdtree.hpp"
 
 #include <algorithm>
+#include <new>
 #include <nanoflann.hpp>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -202,6 +203,98 @@ struct KdTree::Impl {
     }
   }
 
+#if defined(__SSE2__)
+  // Up to 8 queries walking together, in two SSE vectors of 4 lanes: per lane its coordinates, its
+  // incremental distance to the current cell (per-dimension offsets as in walk), its bound and its result.
+  template <class Result>
+  struct Packet {
+    static constexpr int kLanes = 8;
+    alignas(16) float q[3][kLanes];
+    alignas(16) float off[3][kLanes];
+    alignas(16) float worst[kLanes];
+    Result* result[kLanes];
+    const float* query[kLanes];
+  };
+
+  // One node for the lanes in `active` (bit l: lane l), whose distances to the node's cell are `mind`.
+  // Each lane prunes on its own bound exactly as walk does; the two children go in the order most lanes
+  // prefer (a lane whose near child comes second only sees a looser bound there, never a wrong answer).
+  template <class Result>
+  void walk_packet(Packet<Result>& p, int at, const __m128 (&mind)[2], unsigned active) const {
+    const Node& n = nodes[static_cast<size_t>(at)];
+    if (n.a < 0) {
+      for (unsigned m = active; m != 0; m &= m - 1) {
+        const int l = __builtin_ctz(m);
+        scan(p.query[l], -1 - n.a, n.b, *p.result[l]);
+        p.worst[l] = p.result[l]->worstDist();
+      }
+      return;
+    }
+    const int dim = n.a;
+    __m128 d1[2], d2[2];
+    unsigned left_near = 0;
+    for (int v = 0; v < 2; ++v) {
+      const __m128 qd = _mm_load_ps(p.q[dim] + 4 * v);
+      d1[v] = _mm_sub_ps(qd, _mm_set1_ps(n.lo));
+      d2[v] = _mm_sub_ps(qd, _mm_set1_ps(n.hi));
+      left_near |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(_mm_add_ps(d1[v], d2[v]), _mm_setzero_ps()))) << (4 * v);
+    }
+    const bool left_first = 2 * lanes(left_near & active) >= lanes(active);
+    visit_child(p, n, at, dim, mind, active, left_near, d1, d2, left_first);
+    visit_child(p, n, at, dim, mind, active, left_near, d1, d2, !left_first);
+  }
+
+  // The left (at + 1) or right (n.b) child of node n for the lanes still within their bound of its cell: lanes
+  // on its side keep their offset along dim, the others take the distance to the split (walk's `cut`).
+  template <class Result>
+  void visit_child(Packet<Result>& p, const Node& n, int at, int dim, const __m128 (&mind)[2], unsigned active,
+                   unsigned left_near, const __m128 (&d1)[2], const __m128 (&d2)[2], bool left) const {
+    const unsigned near = left ? left_near : ~left_near;
+    __m128 child_mind[2], old[2];
+    unsigned reach = 0;
+    for (int v = 0; v < 2; ++v) {
+      old[v] = _mm_load_ps(p.off[dim] + 4 * v);
+      const __m128 cut = left ? _mm_mul_ps(d1[v], d1[v]) : _mm_mul_ps(d2[v], d2[v]);
+      const __m128 keep = _mm_castsi128_ps(lane_mask((near >> (4 * v)) & 15u));
+      const __m128 off = _mm_or_ps(_mm_and_ps(keep, old[v]), _mm_andnot_ps(keep, cut));
+      child_mind[v] = _mm_add_ps(mind[v], _mm_sub_ps(off, old[v]));  // walk's mind + (cut - old); + 0 if kept
+      _mm_store_ps(p.off[dim] + 4 * v, off);
+      reach |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(child_mind[v], _mm_load_ps(p.worst + 4 * v)))) << (4 * v);
+    }
+    if ((active & reach) != 0) walk_packet(p, left ? at + 1 : n.b, child_mind, active & reach);
+    for (int v = 0; v < 2; ++v) _mm_store_ps(p.off[dim] + 4 * v, old[v]);
+  }
+
+  // Number of lanes in an 8-lane mask (no popcnt instruction in the x86-64 baseline).
+  static int lanes(unsigned m) {
+    m = m - ((m >> 1) & 0x55u);
+    m = (m & 0x33u) + ((m >> 2) & 0x33u);
+    return static_cast<int>((m + (m >> 4)) & 0x0fu);
+  }
+
+  // All-ones in the lanes of the 4 bits of m.
+  static __m128i lane_mask(unsigned m) {
+    return _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(m)), _mm_setr_epi32(1, 2, 4, 8)),
+                           _mm_setr_epi32(1, 2, 4, 8));
+  }
+
+  // Starts the packet at the root with each lane's distance to the bounding box (as search does).
+  template <class Result>
+  void search_packet(Packet<Result>& p, int count) const {
+    if (nodes.empty() || count == 0) return;
+    alignas(16) float mind[Packet<Result>::kLanes] = {};
+    for (int l = 0; l < count; ++l)
+      for (int d = 0; d < 3; ++d) {
+        const float qd = p.q[d][l];
+        const float o = qd < lo[d] ? qd - lo[d] : qd > hi[d] ? qd - hi[d] : 0.f;
+        p.off[d][l] = o * o;
+        mind[l] += p.off[d][l];
+      }
+    const __m128 m[2] = {_mm_load_ps(mind), _mm_load_ps(mind + 4)};
+    walk_packet(p, 0, m, (1u << count) - 1);
+  }
+#endif
+
   // Offers the points of slots [begin, end) closer than the current k-th, 8 at a time: distances in SIMD, a
   // bit mask of the lanes below the bound, then only those lanes (re-tested: the bound shrinks as they go in).
   template <class Result>
@@ -289,19 +382,55 @@ int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int
   return finish(k, ids, d2, impl_->original);
 }
 
+void KdTree::knn_packet(int count, const float* const* queries, int k, int* const* ids, float* const* dists2,
+                        const float* max_dist2) const {
+  count = std::clamp(count, 0, kPacket);
+  if (count == 0) return;
+#if defined(__SSE2__)
+  if (k > 0 && k <= SimdKnn::kMax && size() > 0) {
+    using P = Impl::Packet<SimdKnn>;
+    P p;
+    alignas(16) unsigned char storage[P::kLanes][sizeof(SimdKnn)];
+    for (int l = 0; l < P::kLanes; ++l) {
+      const int src = l < count ? l : 0;  // idle lanes: a copy of lane 0, never active
+      for (int d = 0; d < 3; ++d) p.q[d][l] = queries[src][d];
+      p.query[l] = queries[src];
+      p.result[l] = new (storage[l]) SimdKnn(k, l < count ? max_dist2[l] : 0.f);
+      p.worst[l] = p.result[l]->worstDist();
+    }
+    impl_->search_packet(p, count);
+    for (int l = 0; l < count; ++l) {
+      p.result[l]->copy_to(ids[l], dists2[l]);
+      finish(k, ids[l], dists2[l], impl_->original);
+    }
+    return;
+  }
+#endif
+  for (int l = 0; l < count; ++l) knn(queries[l], k, ids[l], dists2[l], max_dist2[l]);
+}
+
 void KdTree::knn_all(int k, int* ids, float* dists2, float max_dist2) const {
   if (k <= 0) return;
   const Impl& t = *impl_;
-  std::vector<int> prev(static_cast<size_t>(k), -1);  // last query's answer
-  for (size_t s = 0; s < t.original.size(); ++s) {
-    // Leaf order: consecutive queries are neighbours, so the last answer bounds this search from the start.
-    const int id = t.original[s];
-    const float* q = points_.col(id).data();
-    const Index at = static_cast<Index>(id) * k;
-    k_best(k, ids + at, dists2 + at, candidate_bound(points_, q, prev.data(), k, max_dist2),
-           [&](auto& result) { t.search(q, result); });
-    finish(k, ids + at, dists2 + at, t.original);
-    std::copy(ids + at, ids + at + k, prev.begin());
+  std::vector<int> prev(static_cast<size_t>(k), -1);  // the last answer
+  const float* q[kPacket];
+  int* out_ids[kPacket];
+  float* out_d2[kPacket];
+  float bounds[kPacket];
+  const size_t n = t.original.size();
+  for (size_t s = 0; s < n; s += kPacket) {
+    // Leaf order: a packet's queries are neighbours of each other and of the last answer's query, whose
+    // answer bounds their searches from the start.
+    const int count = static_cast<int>(std::min<size_t>(kPacket, n - s));
+    for (int l = 0; l < count; ++l) {
+      const int id = t.original[s + static_cast<size_t>(l)];
+      q[l] = points_.col(id).data();
+      out_ids[l] = ids + static_cast<Index>(id) * k;
+      out_d2[l] = dists2 + static_cast<Index>(id) * k;
+      bounds[l] = candidate_bound(points_, q[l], prev.data(), k, max_dist2);
+    }
+    knn_packet(count, q, k, out_ids, out_d2, bounds);
+    std::copy(out_ids[count - 1], out_ids[count - 1] + k, prev.begin());
   }
 }
 

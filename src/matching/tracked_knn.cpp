@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 namespace robicp {
 
@@ -9,7 +11,38 @@ namespace {
 constexpr int kMaxTracked = 65;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kReach = 1.25f;  // search radius / max_dist
+
 }  // namespace
+
+std::vector<Index> spatial_order(const Matrix3Xf& pts) {
+  const Index n = pts.cols();
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(kInf), hi = -lo;
+  for (Index i = 0; i < n; ++i)
+    if (pts.col(i).allFinite()) {
+      lo = lo.cwiseMin(pts.col(i));
+      hi = hi.cwiseMax(pts.col(i));
+    }
+  const float cell = std::max((hi - lo).maxCoeff() / 1023.f, 1e-6f);
+  auto spread = [](std::uint64_t v) {  // bits of v, two zeros between each
+    std::uint64_t x = v & 0x3ff;
+    x = (x | (x << 16)) & 0x30000ff;
+    x = (x | (x << 8)) & 0x300f00f;
+    x = (x | (x << 4)) & 0x30c30c3;
+    return (x | (x << 2)) & 0x9249249;
+  };
+  std::vector<std::pair<std::uint64_t, Index>> keyed(static_cast<size_t>(n));
+  for (Index i = 0; i < n; ++i) {
+    std::uint64_t key = 0;
+    if (pts.col(i).allFinite())
+      for (int d = 0; d < 3; ++d)
+        key |= spread(static_cast<std::uint64_t>(std::clamp((pts(d, i) - lo[d]) / cell, 0.f, 1023.f))) << d;
+    keyed[static_cast<size_t>(i)] = {key, i};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<Index> order(static_cast<size_t>(n));
+  for (size_t j = 0; j < keyed.size(); ++j) order[j] = keyed[j].second;
+  return order;
+}
 
 TrackedKnn::TrackedKnn(const KdTree& tree, int k, float max_dist, int extra)
     : tree_(tree),
@@ -28,33 +61,48 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
     dists2_.assign(static_cast<size_t>(n * k_), kInf);
   }
   searched_ = 0;
+  // The searched ones go to the tree kPacket at a time, in spatial order.
+  const float reach = max_dist_ * kReach;
+  Index pending[KdTree::kPacket];
+  float bounds[KdTree::kPacket];
+  int count = 0;
   for (Index i = 0; i < n; ++i) {
     const float* q = queries.col(i).data();
     float bound = kInf;  // squared distance that the tracked set's members are all within, now
-    if (first || !reuse(q, i, bound)) {
-      search(q, i, bound);
-      ++searched_;
-    }
+    if (!first && reuse(q, i, bound)) continue;
+    pending[count] = i;
+    // The members' new distances bound the kk-th neighbour (kk distinct points are within), so the search
+    // prunes from the first node. Searched a guard band beyond max_dist, so a query with no neighbour in
+    // range still learns how far the nearest outsider is and can skip the tree while it moves less than that.
+    bounds[count++] = std::min(reach * reach, bound);
+    if (count == KdTree::kPacket) search(queries, pending, bounds, count);
   }
+  search(queries, pending, bounds, count);
 }
 
-void TrackedKnn::search(const float* q, Index i, float bound) {
-  int* t_ids = tracked_ids_.data() + i * kk_;
-  float* t_d = tracked_d_.data() + i * kk_;
-  // Searched a guard band beyond max_dist, so a query with no neighbour in range still learns how far
-  // the nearest outsider is and can skip the tree while it moves less than that.
-  const float reach = max_dist_ * kReach;
-  // The members' new distances bound the kk-th neighbour (kk distinct points are within), so the search
-  // prunes from the first node.
-  tree_.knn(q, kk_, t_ids, t_d, std::min(reach * reach, bound));
-  anchors_.col(i) = Eigen::Map<const Eigen::Vector3f>(q);
-  const float in_range2 = max_dist_ * max_dist_;
-  for (int j = 0; j < k_; ++j) {
-    const bool in_range = t_ids[j] >= 0 && t_d[j] <= in_range2;
-    ids_[i * k_ + j] = in_range ? t_ids[j] : -1;
-    dists2_[i * k_ + j] = in_range ? t_d[j] : kInf;
+void TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count) {
+  const float* q[KdTree::kPacket];
+  int* t_ids[KdTree::kPacket];
+  float* t_d[KdTree::kPacket];
+  for (int l = 0; l < count; ++l) {
+    q[l] = queries.col(which[l]).data();
+    t_ids[l] = tracked_ids_.data() + which[l] * kk_;
+    t_d[l] = tracked_d_.data() + which[l] * kk_;
   }
-  for (int j = 0; j < kk_; ++j) t_d[j] = std::sqrt(t_d[j]);
+  tree_.knn_packet(count, q, kk_, t_ids, t_d, bounds);
+  const float in_range2 = max_dist_ * max_dist_;
+  for (int l = 0; l < count; ++l) {
+    const Index i = which[l];
+    anchors_.col(i) = queries.col(i);
+    for (int j = 0; j < k_; ++j) {
+      const bool in_range = t_ids[l][j] >= 0 && t_d[l][j] <= in_range2;
+      ids_[i * k_ + j] = in_range ? t_ids[l][j] : -1;
+      dists2_[i * k_ + j] = in_range ? t_d[l][j] : kInf;
+    }
+    for (int j = 0; j < kk_; ++j) t_d[l][j] = std::sqrt(t_d[l][j]);
+  }
+  searched_ += count;
+  count = 0;
 }
 
 // The members' new distances; true (and the answer written) if no outsider can have come closer.

@@ -48,9 +48,8 @@ struct Workspace {
   std::vector<CheckerState> checker_states;
 };
 
-// Stage 2: the k nearest reference points of every moved reading point, as pairs (within maxDist).
-void match(TrackedKnn& knn, Workspace& ws) {
-  knn.update(ws.moved);
+// Stage 2: the k nearest reference points of every moved reading point (knn, updated), as pairs within maxDist.
+void collect_pairs(const TrackedKnn& knn, Workspace& ws) {
   ws.reading_ids.clear();
   ws.reference_ids.clear();
   for (Index i = 0; i < ws.moved.cols(); ++i) {
@@ -147,7 +146,50 @@ PointCloud Icp::filter_reading(PointCloud reading, std::uint64_t seed, double* s
   return reading;
 }
 
-Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::Isometry3d& initial) const {
+namespace {
+// The transform acting on centred points: the reading is centred on the reference's origin (in double) and T
+// maps centred reading to centred reference, so float rotations act on small coordinates and the checkers see
+// the motion at the clouds, not at a far origin.
+Eigen::Isometry3d centred(const Eigen::Isometry3d& T, const Reference& ref) {
+  const Eigen::Isometry3d centre(Eigen::Translation3d(ref.origin));
+  return centre.inverse() * T * centre;
+}
+
+// `local` moved by T in float (the same rounding for match_start and align).
+void move(const Eigen::Isometry3d& T, const Matrix3Xf& local, Matrix3Xf& moved) {
+  const Eigen::Matrix3f R = T.linear().cast<float>();
+  const Eigen::Vector3f t = T.translation().cast<float>();
+  moved.noalias() = R * local;
+  moved.colwise() += t;
+}
+}  // namespace
+
+std::shared_ptr<const StartMatches> Icp::match_start(const PointCloud& reading, const Reference& ref,
+                                                     const Eigen::Isometry3d& initial) const {
+  const auto t0 = Clock::now();
+  const int k = pipeline_.matcher.knn;
+  // Per reading point: centred and moved copies, tracked neighbours, k pairs with ids, errors and weights.
+  require_memory((64 + 48 * static_cast<std::uint64_t>(k)) * static_cast<std::uint64_t>(reading.size()),
+                 "registering a reading of " + std::to_string(reading.size()) + " points", kSubsample);
+  auto s = std::make_shared<StartMatches>(*ref.tree, k, pipeline_.matcher.max_dist);
+  s->reference = &ref;
+  s->reading_points = reading.size();
+  s->initial = initial.matrix();
+  s->matcher = pipeline_.matcher;
+  // Points in spatial order: the kNN searches consecutive ones together (TrackedKnn).
+  const std::vector<Index> order = spatial_order(reading.points);
+  s->local.resize(3, reading.size());
+  for (Index j = 0; j < reading.size(); ++j)
+    s->local.col(j) = (reading.points.col(order[static_cast<size_t>(j)]).cast<double>() - ref.origin).cast<float>();
+  Matrix3Xf moved;
+  move(centred(initial, ref), s->local, moved);
+  s->knn.update(moved);
+  s->seconds = since(t0);
+  return s;
+}
+
+Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::Isometry3d& initial,
+                  const StartMatches* start) const {
   const auto t_start = Clock::now();
   Result r;
   r.reading_points = reading.size();
@@ -157,19 +199,24 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     r.message = "the reading is empty after its data filters";
     return r;
   }
+  std::shared_ptr<const StartMatches> own;
+  if (start == nullptr) {
+    own = match_start(reading, ref, initial);
+    start = own.get();
+    r.times.matching += start->seconds;
+    r.knn_searches += start->knn.searched();
+  } else if (start->reference != &ref || start->reading_points != reading.size() ||
+             start->initial != initial.matrix() || start->matcher.knn != pipeline_.matcher.knn ||
+             !(start->matcher.max_dist == pipeline_.matcher.max_dist)) {
+    throw Error("align: the start matches were computed for another reading, reference, start or matcher");
+  }
   const int k = pipeline_.matcher.knn;
-  // Per reading point: centred and moved copies, tracked neighbours, k pairs with ids, errors and weights.
-  require_memory((64 + 48 * static_cast<std::uint64_t>(k)) * static_cast<std::uint64_t>(reading.size()),
-                 "registering a reading of " + std::to_string(reading.size()) + " points", kSubsample);
   const Eigen::Isometry3d centre(Eigen::Translation3d(ref.origin));
-  // The reading is centred on the same origin (in double) and T maps centred reading to centred reference, so
-  // float rotations act on small coordinates and the checkers see the motion at the clouds, not at a far origin.
-  const Matrix3Xf local = (reading.points.cast<double>().colwise() - ref.origin).cast<float>();
-  Eigen::Isometry3d T = centre.inverse() * initial * centre;
+  Eigen::Isometry3d T = centred(initial, ref);
 
   Workspace ws;
   const size_t n = static_cast<size_t>(reading.size());
-  TrackedKnn knn(*ref.tree, k, pipeline_.matcher.max_dist);
+  TrackedKnn knn = start->knn;
   ws.reading_ids.reserve(n * k);
   ws.reference_ids.reserve(n * k);
   ws.outlier_states.assign(pipeline_.outlier_filters.size(), OutlierState{});
@@ -179,12 +226,12 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
   const Matrix3Xf* normals = ref.cloud.has_normals() ? &ref.cloud.normals : nullptr;
   for (int it = 0;; ++it) {
     auto t0 = Clock::now();
-    const Eigen::Matrix3f R = T.linear().cast<float>();
-    const Eigen::Vector3f t = T.translation().cast<float>();
-    ws.moved.noalias() = R * local;
-    ws.moved.colwise() += t;
-    match(knn, ws);
-    r.knn_searches += knn.searched();
+    move(T, start->local, ws.moved);
+    if (it > 0) {  // the start's matches are the first iteration's
+      knn.update(ws.moved);
+      r.knn_searches += knn.searched();
+    }
+    collect_pairs(knn, ws);
     r.times.matching += since(t0);
     if (ws.reading_ids.empty()) {
       r.status = Status::Failed;

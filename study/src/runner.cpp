@@ -47,8 +47,34 @@ std::vector<std::unique_ptr<Icp>> make_icps(const Plan& plan) {
 }
 
 // The registration of one job, as a row.
+// The first iteration's matches of each perturbation of a pair, computed by the first job that needs them and
+// shared by every filter configuration (they do not depend on it).
+class StartCache {
+ public:
+  StartCache(const Plan& plan, const StudyPair& pair, int pair_index, const Reference& ref, const PointCloud& reading)
+      : plan_(plan), pair_(pair), pair_index_(pair_index), ref_(ref), reading_(reading),
+        once_(static_cast<size_t>(plan.options().perturbations)), starts_(once_.size()) {}
+
+  const StartMatches& get(const Icp& icp, int perturbation) {
+    const size_t p = static_cast<size_t>(perturbation);
+    std::call_once(once_[p], [&] {
+      starts_[p] = icp.match_start(reading_, ref_, plan_.initial(pair_, pair_index_, perturbation));
+    });
+    return *starts_[p];
+  }
+
+ private:
+  const Plan& plan_;
+  const StudyPair& pair_;
+  int pair_index_;
+  const Reference& ref_;
+  const PointCloud& reading_;
+  std::vector<std::once_flag> once_;
+  std::vector<std::shared_ptr<const StartMatches>> starts_;
+};
+
 Row run_job(const Plan& plan, const Icp& icp, const StudyPair& pair, const Reference& ref,
-            const PointCloud& reading, std::int64_t id) {
+            const PointCloud& reading, StartCache& starts, std::int64_t id) {
   const JobKey k = plan.job(id);
   Row r;
   r.job_id = id;
@@ -62,7 +88,7 @@ Row run_job(const Plan& plan, const Icp& icp, const StudyPair& pair, const Refer
   r.parameter = plan.configs()[k.config].parameter;
   r.perturbation = k.perturbation;
   r.initial = plan.initial(pair, k.pair, k.perturbation);
-  const Result res = icp.align(reading, ref, r.initial);
+  const Result res = icp.align(reading, ref, r.initial, &starts.get(icp, k.perturbation));
   r.final_ = res.transform;
   r.dt = translation_error(pair.truth, res.transform);
   r.dtheta = rotation_error(pair.truth, res.transform);
@@ -141,6 +167,7 @@ RunSummary run_study(const Plan& plan, const RunOptions& opt) {
     const std::uint64_t seed = derive_seed(plan.options().seed, 5000 + selected[s]);
     const auto ref = icps[0]->prepare_reference(pair.load_reference(), derive_seed(seed, 1));
     const PointCloud reading = icps[0]->filter_reading(pair.load_reading(), derive_seed(seed, 2));
+    StartCache starts(plan, pair, selected[s], *ref, reading);
 
     std::atomic<size_t> next{0};
     std::mutex mutex;
@@ -151,7 +178,7 @@ RunSummary run_study(const Plan& plan, const RunOptions& opt) {
       try {
         for (size_t i; !g_stop && (i = next++) < todo[s].size();) {
           const std::int64_t id = todo[s][i];
-          Row row = run_job(plan, *icps[static_cast<size_t>(plan.job(id).config)], pair, *ref, reading, id);
+          Row row = run_job(plan, *icps[static_cast<size_t>(plan.job(id).config)], pair, *ref, reading, starts, id);
           std::lock_guard<std::mutex> lock(mutex);
           pending.push_back(std::move(row));
         }

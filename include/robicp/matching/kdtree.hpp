@@ -32,6 +32,14 @@ class KdTree {
   int knn_seeded(const float* query, int k, const int* seed_ids, int n_seeds, int* ids, float* dists2,
                  float max_dist2 = std::numeric_limits<float>::infinity()) const;
 
+  // Exact kNN of up to kPacket queries walked together: one visit of a node serves every query whose bound
+  // still reaches its cell, which is cheaper than one walk each when the queries are close to each other.
+  // Query j's answer goes to ids[j] / dists2[j] (k entries) as knn() with max_dist2[j] would give it (equal
+  // distances may come in another order). Returns nothing; empty slots are -1 / +inf as in knn.
+  static constexpr int kPacket = 8;
+  void knn_packet(int count, const float* const* queries, int k, int* const* ids, float* const* dists2,
+                  const float* max_dist2) const;
+
   // kNN of every point of the tree itself (each is its own first neighbour): ids and dists2 hold k entries
   // per point, in the caller's order. Queries run in leaf order, each bounded by its predecessor's answer.
   void knn_all(int k, int* ids, float* dists2, float max_dist2 = std::numeric_limits<float>::infinity()) const;

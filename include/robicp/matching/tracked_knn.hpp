@@ -14,6 +14,10 @@
 
 namespace robicp {
 
+// An order of the points in which consecutive ones are close (Morton order on a 1024^3 grid over their box).
+// TrackedKnn searches consecutive queries together, so queries in this order share most of their tree walk.
+std::vector<Index> spatial_order(const Matrix3Xf& points);
+
 class TrackedKnn {
  public:
   TrackedKnn(const KdTree& tree, int k, float max_dist = std::numeric_limits<float>::infinity(), int extra = 1);
@@ -29,7 +33,8 @@ class TrackedKnn {
   Index searched() const { return searched_; }
 
  private:
-  void search(const float* q, Index i, float bound);
+  // Searches the `count` queries `which` (bounds: squared) as one packet; count is reset to 0.
+  void search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count);
   bool reuse(const float* q, Index i, float& bound);
 
   const KdTree& tree_;

@@ -10,6 +10,7 @@
 #include "robicp/cloud.hpp"
 #include "robicp/filters/data_filter.hpp"
 #include "robicp/matching/kdtree.hpp"
+#include "robicp/matching/tracked_knn.hpp"
 #include "robicp/minimizers/error_minimizer.hpp"
 #include "robicp/outliers/outlier_filter.hpp"
 
@@ -63,6 +64,20 @@ struct Reference {
   double filter_seconds = 0, kdtree_seconds = 0;
 };
 
+// The matches of a registration's first iteration: they depend on the reading, the reference, the start and
+// the matcher, not on the outlier filters, so a study that registers one start with many filters searches the
+// tree for it once (Icp::match_start) and gives the result to every align.
+struct StartMatches {
+  const Reference* reference = nullptr;
+  Index reading_points = 0;
+  Eigen::Matrix4d initial;
+  MatcherOptions matcher;
+  Matrix3Xf local;      // the reading centred on the reference's origin, in spatial order (TrackedKnn)
+  TrackedKnn knn;       // after its update at the start
+  double seconds = 0;   // what it took
+  StartMatches(const KdTree& tree, int k, float max_dist) : knn(tree, k, max_dist) {}
+};
+
 class Icp {
  public:
   explicit Icp(Pipeline pipeline);
@@ -77,8 +92,14 @@ class Icp {
   PointCloud filter_reading(PointCloud reading, std::uint64_t seed = 2, double* seconds = nullptr) const;
   // Registers a filtered reading onto a prepared reference from `initial` (reading -> reference).
   // Thread-safe: many alignments may run at once on one Icp and one Reference.
+  // `start`, if given, is match_start's result for the same reading, reference and initial (checked): the
+  // same result as without it, minus the first search.
   Result align(const PointCloud& filtered_reading, const Reference& reference,
-               const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity()) const;
+               const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(),
+               const StartMatches* start = nullptr) const;
+  // The first iteration's kNN of the reading moved by `initial`, for any number of align calls.
+  std::shared_ptr<const StartMatches> match_start(const PointCloud& filtered_reading, const Reference& reference,
+                                                  const Eigen::Isometry3d& initial) const;
   // All of it: filters both clouds, builds the tree, aligns.
   Result operator()(const PointCloud& reading, const PointCloud& reference,
                     const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1) const;
