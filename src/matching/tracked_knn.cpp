@@ -66,16 +66,26 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
   Index pending[KdTree::kPacket];
   float bounds[KdTree::kPacket];
   int count = 0;
+  Index last = -1;  // the last query searched (its answer is known)
   for (Index i = 0; i < n; ++i) {
     const float* q = queries.col(i).data();
     float bound = kInf;  // squared distance that the tracked set's members are all within, now
-    if (!first && reuse(q, i, bound)) continue;
+    if (first) {
+      // No tracked set yet: the last searched query is a neighbour (spatial order) and its kk distinct
+      // answers bound this one's kk-th distance.
+      if (last >= 0) bound = covering(q, tracked_ids_.data() + last * kk_);
+    } else if (reuse(q, i, bound)) {
+      continue;
+    }
     pending[count] = i;
     // The members' new distances bound the kk-th neighbour (kk distinct points are within), so the search
     // prunes from the first node. Searched a guard band beyond max_dist, so a query with no neighbour in
     // range still learns how far the nearest outsider is and can skip the tree while it moves less than that.
     bounds[count++] = std::min(reach * reach, bound);
-    if (count == KdTree::kPacket) search(queries, pending, bounds, count);
+    if (count == KdTree::kPacket) {
+      last = pending[count - 1];
+      search(queries, pending, bounds, count);
+    }
   }
   search(queries, pending, bounds, count);
 }
@@ -103,6 +113,18 @@ void TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const floa
   }
   searched_ += count;
   count = 0;
+}
+
+// A bound covering the squared distances from q to the kk points `ids` (one search's answer: distinct), or
+// inf if the answer has fewer.
+float TrackedKnn::covering(const float* q, const int* ids) const {
+  const Eigen::Map<const Eigen::Vector3f> p(q);
+  float worst = 0;
+  for (int j = 0; j < kk_; ++j) {
+    if (ids[j] < 0) return kInf;
+    worst = std::max(worst, (tree_.points().col(ids[j]) - p).squaredNorm());
+  }
+  return KdTree::bound_covering(worst);
 }
 
 // The members' new distances; true (and the answer written) if no outsider can have come closer.
