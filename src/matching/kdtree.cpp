@@ -1,7 +1,6 @@
 #include "robicp/matching/kdtree.hpp"
 
 #include <algorithm>
-#include <new>
 #include <nanoflann.hpp>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -60,7 +59,11 @@ class SimdKnn {
  public:
   static constexpr int kMax = 32;
 
-  SimdKnn(int k, float bound) : k_(k), vecs_((k + 3) / 4) {
+  SimdKnn() = default;
+  SimdKnn(int k, float bound) { reset(k, bound); }
+  void reset(int k, float bound) {
+    k_ = k;
+    vecs_ = (k + 3) / 4;
     for (int v = 0; v < vecs_; ++v) {
       _mm_store_ps(d2_ + 4 * v, _mm_set1_ps(bound));
       _mm_store_si128(reinterpret_cast<__m128i*>(ids_) + v, _mm_set1_epi32(-1));
@@ -92,7 +95,7 @@ class SimdKnn {
   }
 
  private:
-  int k_, vecs_;
+  int k_ = 0, vecs_ = 0;
   alignas(16) float d2_[kMax];
   alignas(16) int ids_[kMax];
 };
@@ -113,16 +116,6 @@ void k_best(int k, int* ids, float* d2, float bound, Search&& search) {
   search(result);
 }
 
-// A bound covering the n distinct candidates' squared distances, capped; an invalid id (-1) gives no bound.
-float candidate_bound(const Matrix3Xf& pts, const float* q, const int* cand, int n, float cap) {
-  const Eigen::Map<const Eigen::Vector3f> qv(q);
-  float worst = 0;
-  for (int j = 0; j < n; ++j) {
-    if (cand[j] < 0) return cap;  // fewer than n candidates: no bound
-    worst = std::max(worst, (pts.col(cand[j]) - qv).squaredNorm());
-  }
-  return std::min(cap, KdTree::bound_covering(worst));
-}
 }  // namespace
 
 // nanoflann builds the tree; searches walk a compact copy of it: nodes in depth-first order (the first child
@@ -378,8 +371,18 @@ int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int
     const bool ok = seeds[s] >= 0 && seeds[s] < size() && std::find(seeds, seeds + s, seeds[s]) == seeds + s;
     valid[s] = ok ? seeds[s] : -1;
   }
-  k_best(k, ids, d2, candidate_bound(points_, q, valid, k, max_dist2), [&](auto& result) { impl_->search(q, result); });
+  k_best(k, ids, d2, bound_of(q, valid, k, max_dist2), [&](auto& result) { impl_->search(q, result); });
   return finish(k, ids, d2, impl_->original);
+}
+
+float KdTree::bound_of(const float* q, const int* ids, int n, float cap) const {
+  const Eigen::Map<const Eigen::Vector3f> qv(q);
+  float worst = 0;
+  for (int j = 0; j < n; ++j) {
+    if (ids[j] < 0) return cap;  // fewer than n candidates: no bound
+    worst = std::max(worst, (points_.col(ids[j]) - qv).squaredNorm());
+  }
+  return std::min(cap, bound_covering(worst));
 }
 
 void KdTree::knn_packet(int count, const float* const* queries, int k, int* const* ids, float* const* dists2,
@@ -390,13 +393,14 @@ void KdTree::knn_packet(int count, const float* const* queries, int k, int* cons
   if (k > 0 && k <= SimdKnn::kMax && size() > 0) {
     using P = Impl::Packet<SimdKnn>;
     P p;
-    alignas(16) unsigned char storage[P::kLanes][sizeof(SimdKnn)];
+    SimdKnn results[P::kLanes];
     for (int l = 0; l < P::kLanes; ++l) {
       const int src = l < count ? l : 0;  // idle lanes: a copy of lane 0, never active
       for (int d = 0; d < 3; ++d) p.q[d][l] = queries[src][d];
       p.query[l] = queries[src];
-      p.result[l] = new (storage[l]) SimdKnn(k, l < count ? max_dist2[l] : 0.f);
-      p.worst[l] = p.result[l]->worstDist();
+      results[l].reset(k, l < count ? max_dist2[l] : 0.f);
+      p.result[l] = &results[l];
+      p.worst[l] = results[l].worstDist();
     }
     impl_->search_packet(p, count);
     for (int l = 0; l < count; ++l) {
@@ -427,7 +431,7 @@ void KdTree::knn_all(int k, int* ids, float* dists2, float max_dist2) const {
       q[l] = points_.col(id).data();
       out_ids[l] = ids + static_cast<Index>(id) * k;
       out_d2[l] = dists2 + static_cast<Index>(id) * k;
-      bounds[l] = candidate_bound(points_, q[l], prev.data(), k, max_dist2);
+      bounds[l] = bound_of(q[l], prev.data(), k, max_dist2);
     }
     knn_packet(count, q, k, out_ids, out_d2, bounds);
     std::copy(out_ids[count - 1], out_ids[count - 1] + k, prev.begin());

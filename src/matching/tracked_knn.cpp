@@ -11,7 +11,6 @@ namespace {
 constexpr int kMaxTracked = 65;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kReach = 1.25f;  // search radius / max_dist
-
 }  // namespace
 
 std::vector<Index> spatial_order(const Matrix3Xf& pts) {
@@ -73,7 +72,7 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
     if (first) {
       // No tracked set yet: the last searched query is a neighbour (spatial order) and its kk distinct
       // answers bound this one's kk-th distance.
-      if (last >= 0) bound = covering(q, tracked_ids_.data() + last * kk_);
+      if (last >= 0) bound = tree_.bound_of(q, tracked_ids_.data() + last * kk_, kk_);
     } else if (reuse(q, i, bound)) {
       continue;
     }
@@ -113,18 +112,6 @@ void TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const floa
   }
   searched_ += count;
   count = 0;
-}
-
-// A bound covering the squared distances from q to the kk points `ids` (one search's answer: distinct), or
-// inf if the answer has fewer.
-float TrackedKnn::covering(const float* q, const int* ids) const {
-  const Eigen::Map<const Eigen::Vector3f> p(q);
-  float worst = 0;
-  for (int j = 0; j < kk_; ++j) {
-    if (ids[j] < 0) return kInf;
-    worst = std::max(worst, (tree_.points().col(ids[j]) - p).squaredNorm());
-  }
-  return KdTree::bound_covering(worst);
 }
 
 // The members' new distances; true (and the answer written) if no outsider can have come closer.

@@ -166,6 +166,11 @@ void move(const Eigen::Isometry3d& T, const Matrix3Xf& local, Matrix3Xf& moved) 
 
 std::shared_ptr<const StartMatches> Icp::match_start(const PointCloud& reading, const Reference& ref,
                                                      const Eigen::Isometry3d& initial) const {
+  return make_start(reading, ref, initial);
+}
+
+std::shared_ptr<StartMatches> Icp::make_start(const PointCloud& reading, const Reference& ref,
+                                              const Eigen::Isometry3d& initial) const {
   const auto t0 = Clock::now();
   const int k = pipeline_.matcher.knn;
   // Per reading point: centred and moved copies, tracked neighbours, k pairs with ids, errors and weights.
@@ -199,9 +204,9 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     r.message = "the reading is empty after its data filters";
     return r;
   }
-  std::shared_ptr<const StartMatches> own;
+  std::shared_ptr<StartMatches> own;
   if (start == nullptr) {
-    own = match_start(reading, ref, initial);
+    own = make_start(reading, ref, initial);
     start = own.get();
     r.times.matching += start->seconds;
     r.knn_searches += start->knn.searched();
@@ -216,7 +221,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
 
   Workspace ws;
   const size_t n = static_cast<size_t>(reading.size());
-  TrackedKnn knn = start->knn;
+  TrackedKnn knn = own ? std::move(own->knn) : start->knn;  // a shared start is copied, an own one taken
   ws.reading_ids.reserve(n * k);
   ws.reference_ids.reserve(n * k);
   ws.outlier_states.assign(pipeline_.outlier_filters.size(), OutlierState{});

@@ -27,6 +27,10 @@ class KdTree {
   // still finds every point at d2.
   static float bound_covering(float d2) { return d2 * (1 + 1e-5f) + std::numeric_limits<float>::min(); }
 
+  // A search bound covering the squared distances from q to the n points `ids` (distinct), at most cap; cap
+  // if one of them is -1 (fewer than n known).
+  float bound_of(const float* q, const int* ids, int n, float cap = std::numeric_limits<float>::infinity()) const;
+
   // As knn, but seeded with candidate ids (e.g. last iteration's matches): the search starts with
   // their distances as its bound, so it prunes from the first node. Exact: same result as knn.
   int knn_seeded(const float* query, int k, const int* seed_ids, int n_seeds, int* ids, float* dists2,

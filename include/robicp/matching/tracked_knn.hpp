@@ -36,7 +36,6 @@ class TrackedKnn {
   // Searches the `count` queries `which` (bounds: squared) as one packet; count is reset to 0.
   void search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count);
   bool reuse(const float* q, Index i, float& bound);
-  float covering(const float* q, const int* ids) const;
 
   const KdTree& tree_;
   int k_, kk_;        // matches kept; neighbours tracked (k + 1 when the tree has them)

@@ -105,6 +105,8 @@ class Icp {
                     const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1) const;
 
  private:
+  std::shared_ptr<StartMatches> make_start(const PointCloud& filtered_reading, const Reference& reference,
+                                           const Eigen::Isometry3d& initial) const;
   Pipeline pipeline_;
   bool needs_point_to_plane_ = false;
 };
