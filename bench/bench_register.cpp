@@ -75,6 +75,17 @@ void BM_RegisterReusedReference(benchmark::State& state, const std::string& name
   run(state, [&](std::uint64_t i) { return icp().align(icp().filter_reading(p.reading, i), *ref, start(i)); });
 }
 
+// The study's unit of work: reference and reading filtered, first matches shared (match_start) once per start;
+// each benchmark iteration is one align, iterations 2.. of the loop, as every filter configuration runs them.
+void BM_AlignFromSharedStart(benchmark::State& state, const std::string& name) {
+  const Pair& p = pair(name);
+  const auto ref = icp().prepare_reference(p.reference);
+  const PointCloud reading = icp().filter_reading(p.reading, 1);
+  std::vector<std::shared_ptr<const StartMatches>> starts;
+  for (std::uint64_t i = 0; i < 16; ++i) starts.push_back(icp().match_start(reading, *ref, start(i)));
+  run(state, [&](std::uint64_t i) { return icp().align(reading, *ref, start(i), starts[i % 16].get()); });
+}
+
 // Stage 1 alone on the reference (SurfaceNormal knn 20 + MaxDensity) and on the reading (+ RandomSampling).
 void BM_FilterReference(benchmark::State& state, const std::string& name) {
   const Pair& p = pair(name);
@@ -93,6 +104,8 @@ BENCHMARK_CAPTURE(BM_RegisterEndToEnd, outdoor, std::string("outdoor"))->Unit(be
 BENCHMARK_CAPTURE(BM_RegisterEndToEnd, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
 BENCHMARK_CAPTURE(BM_RegisterReusedReference, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
 BENCHMARK_CAPTURE(BM_RegisterReusedReference, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
+BENCHMARK_CAPTURE(BM_AlignFromSharedStart, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
+BENCHMARK_CAPTURE(BM_AlignFromSharedStart, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
 BENCHMARK_CAPTURE(BM_FilterReference, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FilterReading, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FilterReference, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond);

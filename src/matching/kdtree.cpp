@@ -42,6 +42,9 @@ class BoundedKnn {
     d2_[i] = dist;
     ids_[i] = id;
   }
+  void offer(float dist, int id) {
+    if (dist < worstDist()) addPoint(dist, id);
+  }
   float worstDist() const { return d2_[k_ - 1]; }
 
  private:
@@ -87,6 +90,11 @@ class SimdKnn {
       prev_d = own_d;
       prev_id = own_id;
     }
+  }
+  // A scan's candidate. With one vector (k <= 4) the insertion is cheaper than a mispredicted test, and a
+  // no-op for a distance not below the k-th (lanes past k - 1 are never read).
+  void offer(float dist, int id) {
+    if (vecs_ == 1 || dist < worstDist()) addPoint(dist, id);
   }
   float worstDist() const { return d2_[k_ - 1]; }
   void copy_to(int* ids, float* d2) const {
@@ -288,31 +296,38 @@ struct KdTree::Impl {
   }
 #endif
 
-  // Offers the points of slots [begin, end) closer than the current k-th, 8 at a time: distances in SIMD, a
-  // bit mask of the lanes below the bound, then only those lanes (re-tested: the bound shrinks as they go in).
+  // Offers the points of slots [begin, end) closer than the current k-th: distances of up to 64 points in
+  // SIMD, 8 at a time, one bit mask of those below the bound at entry, then only those (re-tested: the bound
+  // shrinks as they go in). One branch per 64 points instead of one per 8: those branches mispredicted.
   template <class Result>
   void scan(const float* q, int begin, int end, Result& result) const {
 #if defined(__SSE2__)
     const __m128 qx = _mm_set1_ps(q[0]), qy = _mm_set1_ps(q[1]), qz = _mm_set1_ps(q[2]);
+    const float *px = x.data(), *py = y.data(), *pz = z.data();
     auto dist = [&](int j) {  // (dx^2 + dy^2) + dz^2, the order of the scalar formula
-      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(x.data() + j), qx);
-      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(y.data() + j), qy);
-      const __m128 dz = _mm_sub_ps(_mm_loadu_ps(z.data() + j), qz);
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(px + j), qx);
+      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(py + j), qy);
+      const __m128 dz = _mm_sub_ps(_mm_loadu_ps(pz + j), qz);
       return _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
     };
-    alignas(16) float d[kBlock];
-    for (int j0 = begin; j0 < end; j0 += kBlock) {
-      const __m128 lo = dist(j0), hi = dist(j0 + 4);
+    constexpr int kChunk = 64;
+    alignas(16) float d[kChunk];
+    for (int c0 = begin; c0 < end; c0 += kChunk) {
+      const int n = std::min(kChunk, end - c0);
       const __m128 bound = _mm_set1_ps(result.worstDist());
-      unsigned mask = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(lo, bound)) |
-                                            (_mm_movemask_ps(_mm_cmplt_ps(hi, bound)) << 4));
-      if (end - j0 < kBlock) mask &= (1u << (end - j0)) - 1;  // the next leaf's points follow
-      if (mask == 0) continue;
-      _mm_store_ps(d, lo);
-      _mm_store_ps(d + 4, hi);
+      std::uint64_t mask = 0;
+      for (int j = 0; j < n; j += kBlock) {
+        const __m128 lo = dist(c0 + j), hi = dist(c0 + j + 4);
+        _mm_store_ps(d + j, lo);
+        _mm_store_ps(d + j + 4, hi);
+        const unsigned m = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(lo, bound)) |
+                                                 (_mm_movemask_ps(_mm_cmplt_ps(hi, bound)) << 4));
+        mask |= std::uint64_t{m} << j;
+      }
+      if (n < kChunk) mask &= (std::uint64_t{1} << n) - 1;  // the next leaf's points follow
       for (; mask != 0; mask &= mask - 1) {
-        const int u = __builtin_ctz(mask);
-        if (d[u] < result.worstDist()) result.addPoint(d[u], j0 + u);
+        const int u = __builtin_ctzll(mask);
+        result.offer(d[u], c0 + u);
       }
     }
 #else
@@ -323,7 +338,7 @@ struct KdTree::Impl {
       const Block dz = Eigen::Map<const Block>(z.data() + j0) - q[2];
       const Block d = dx * dx + dy * dy + dz * dz;
       for (int u = 0; u < kBlock && j0 + u < end; ++u)
-        if (d[u] < result.worstDist()) result.addPoint(d[u], j0 + u);
+        result.offer(d[u], j0 + u);
     }
 #endif
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 
 namespace robicp {
@@ -11,6 +12,36 @@ namespace {
 constexpr int kMaxTracked = 65;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kReach = 1.25f;  // search radius / max_dist
+
+// kk = 4 (the paper's k = 3): a 5-comparator sorting network on keys (distance bits, member index), which
+// orders as a stable insertion sort does, without its data-dependent branches. Invalid members sort last.
+int sorted_four(const float* q, const int* t_ids, const float* x, const float* y, const float* z, int* ids,
+                float* d2) {
+  float d[4];
+  std::uint64_t key[4];
+  int members = 0;
+  for (int j = 0; j < 4; ++j) {
+    const float dx = x[j] - q[0], dy = y[j] - q[1], dz = z[j] - q[2];
+    d[j] = dx * dx + dy * dy + dz * dz;
+    std::uint32_t bits;  // distances are >= +0: their bit patterns are in their order
+    std::memcpy(&bits, &d[j], sizeof bits);
+    const bool valid = t_ids[j] >= 0;
+    members += valid;
+    key[j] = (valid ? std::uint64_t{bits} : std::uint64_t{0xffffffffu}) << 2 | static_cast<std::uint64_t>(j);
+  }
+  auto order = [&key](int a, int b) {
+    const std::uint64_t lo = std::min(key[a], key[b]), hi = std::max(key[a], key[b]);
+    key[a] = lo;
+    key[b] = hi;
+  };
+  order(0, 1), order(2, 3), order(0, 2), order(1, 3), order(1, 2);
+  for (int j = 0; j < 4; ++j) {
+    const int m = static_cast<int>(key[j] & 3);
+    ids[j] = t_ids[m];
+    d2[j] = d[m];
+  }
+  return members;
+}
 }  // namespace
 
 std::vector<Index> spatial_order(const Matrix3Xf& pts) {
@@ -56,6 +87,7 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
     anchors_ = queries;
     tracked_ids_.assign(static_cast<size_t>(n * kk_), -1);
     tracked_d_.assign(static_cast<size_t>(n * kk_), kInf);
+    tracked_xyz_.assign(static_cast<size_t>(n * 3 * kk_), kInf);
     ids_.assign(static_cast<size_t>(n * k_), -1);
     dists2_.assign(static_cast<size_t>(n * k_), kInf);
   }
@@ -103,6 +135,9 @@ void TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const floa
   for (int l = 0; l < count; ++l) {
     const Index i = which[l];
     anchors_.col(i) = queries.col(i);
+    float* xyz = tracked_xyz_.data() + i * 3 * kk_;
+    for (int j = 0; j < kk_; ++j)
+      for (int d = 0; d < 3; ++d) xyz[d * kk_ + j] = t_ids[l][j] >= 0 ? tree_.points()(d, t_ids[l][j]) : kInf;
     for (int j = 0; j < k_; ++j) {
       const bool in_range = t_ids[l][j] >= 0 && t_d[l][j] <= in_range2;
       ids_[i * k_ + j] = in_range ? t_ids[l][j] : -1;
@@ -114,7 +149,31 @@ void TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const floa
   count = 0;
 }
 
-// The members' new distances; true (and the answer written) if no outsider can have come closer.
+// The members' new squared distances from q, closest first (equal ones in tracked order), into ids / d2;
+// returns how many members there are. Coordinates come from the tracked set: no gather from the tree.
+int TrackedKnn::member_distances(const float* q, Index i, int* ids, float* d2) const {
+  const int* t_ids = tracked_ids_.data() + i * kk_;
+  const float* x = tracked_xyz_.data() + i * 3 * kk_;
+  const float* y = x + kk_;
+  const float* z = y + kk_;
+  if (kk_ == 4) return sorted_four(q, t_ids, x, y, z, ids, d2);
+  int members = 0;
+  for (int j = 0; j < kk_; ++j) {
+    if (t_ids[j] < 0) continue;
+    const float dx = x[j] - q[0], dy = y[j] - q[1], dz = z[j] - q[2];
+    const float dist = dx * dx + dy * dy + dz * dz;
+    int pos = members++;
+    for (; pos > 0 && d2[pos - 1] > dist; --pos) {
+      ids[pos] = ids[pos - 1];
+      d2[pos] = d2[pos - 1];
+    }
+    ids[pos] = t_ids[j];
+    d2[pos] = dist;
+  }
+  return members;
+}
+
+// The true (and the answer written) if no outsider can have come closer.
 bool TrackedKnn::reuse(const float* q, Index i, float& bound) {
   const Eigen::Map<const Eigen::Vector3f> p(q);
   const float moved = (p - anchors_.col(i)).norm();
@@ -125,21 +184,9 @@ bool TrackedKnn::reuse(const float* q, Index i, float& bound) {
   const float d_out = t_ids[kk_ - 1] >= 0 ? t_d[kk_ - 1] : max_dist_ * kReach;
   const float outsider_min = d_out - moved;
 
-  // Members' new distances, the k closest kept sorted (insertion: kk is small).
   int ids[kMaxTracked];
   float d2[kMaxTracked];
-  int members = 0;
-  for (int j = 0; j < kk_; ++j) {
-    if (t_ids[j] < 0) continue;
-    const float dist = (tree_.points().col(t_ids[j]) - p).squaredNorm();
-    int pos = members++;
-    for (; pos > 0 && d2[pos - 1] > dist; --pos) {
-      ids[pos] = ids[pos - 1];
-      d2[pos] = d2[pos - 1];
-    }
-    ids[pos] = t_ids[j];
-    d2[pos] = dist;
-  }
+  const int members = member_distances(q, i, ids, d2);
   // The kk members (distinct: one search's answer) bound the kk-th neighbour.
   if (members == kk_) bound = KdTree::bound_covering(d2[kk_ - 1]);
   const int have = std::min(members, k_);

@@ -36,6 +36,7 @@ class TrackedKnn {
   // Searches the `count` queries `which` (bounds: squared) as one packet; count is reset to 0.
   void search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count);
   bool reuse(const float* q, Index i, float& bound);
+  int member_distances(const float* q, Index i, int* ids, float* d2) const;
 
   const KdTree& tree_;
   int k_, kk_;        // matches kept; neighbours tracked (k + 1 when the tree has them)
@@ -43,6 +44,7 @@ class TrackedKnn {
   Matrix3Xf anchors_;               // where each query was last searched
   std::vector<int> tracked_ids_;    // kk per query, closest first, at the anchor
   std::vector<float> tracked_d_;    // their distances (not squared) at the anchor
+  std::vector<float> tracked_xyz_;  // their coordinates: kk x, kk y, kk z per query (inf where no member)
   std::vector<int> ids_;            // k per query: the current answer
   std::vector<float> dists2_;
   Index searched_ = 0;
