@@ -223,14 +223,21 @@ TEST(KdTree, PacketMatchesSingleQueries) {
         int* id_ptr[KdTree::kPacket];
         float* d2_ptr[KdTree::kPacket];
         float bounds[KdTree::kPacket];
+        std::vector<std::vector<float>> xyz(count, std::vector<float>(3 * k));
+        float* xyz_ptr[KdTree::kPacket];
         for (int l = 0; l < count; ++l) {
           q[l] = queries.col(first + l).data();
           id_ptr[l] = ids[l].data();
           d2_ptr[l] = d2[l].data();
+          xyz_ptr[l] = xyz[l].data();
           bounds[l] = l % 3 == 0 ? std::numeric_limits<float>::infinity() : 0.3f * static_cast<float>(l);
         }
-        tree.knn_packet(count, q, k, id_ptr, d2_ptr, bounds);
+        tree.knn_packet(count, q, k, id_ptr, d2_ptr, bounds, xyz_ptr);
         for (int l = 0; l < count; ++l) {
+          for (int j = 0; j < k; ++j)
+            for (int d = 0; d < 3; ++d)
+              ASSERT_EQ(xyz[l][d * k + j], ids[l][j] < 0 ? std::numeric_limits<float>::infinity() : pts(d, ids[l][j]))
+                  << "neighbour coordinates, k " << k << " lane " << l << " rank " << j;
           std::vector<int> alone_ids(k);
           std::vector<float> alone_d2(k);
           tree.knn(q[l], k, alone_ids.data(), alone_d2.data(), bounds[l]);

@@ -91,11 +91,10 @@ class SimdKnn {
       prev_id = own_id;
     }
   }
-  // A scan's candidate. With one vector (k <= 4) the insertion is cheaper than a mispredicted test, and a
-  // no-op for a distance not below the k-th (lanes past k - 1 are never read).
-  void offer(float dist, int id) {
-    if (vecs_ == 1 || dist < worstDist()) addPoint(dist, id);
-  }
+  // A scan's candidate, inserted without re-testing it against the k-th: the insertion is a no-op for a
+  // distance not below it (lanes past k - 1 are never read), and cheaper than the mispredicted test, even at
+  // k = 20 (BM_Filter*: -5 %).
+  void offer(float dist, int id) { addPoint(dist, id); }
   float worstDist() const { return d2_[k_ - 1]; }
   void copy_to(int* ids, float* d2) const {
     std::copy(ids_, ids_ + k_, ids);
@@ -401,9 +400,10 @@ float KdTree::bound_of(const float* q, const int* ids, int n, float cap) const {
 }
 
 void KdTree::knn_packet(int count, const float* const* queries, int k, int* const* ids, float* const* dists2,
-                        const float* max_dist2) const {
+                        const float* max_dist2, float* const* xyz) const {
   count = std::clamp(count, 0, kPacket);
   if (count == 0) return;
+  constexpr float kInf = std::numeric_limits<float>::infinity();
 #if defined(__SSE2__)
   if (k > 0 && k <= SimdKnn::kMax && size() > 0) {
     using P = Impl::Packet<SimdKnn>;
@@ -420,12 +420,25 @@ void KdTree::knn_packet(int count, const float* const* queries, int k, int* cons
     impl_->search_packet(p, count);
     for (int l = 0; l < count; ++l) {
       p.result[l]->copy_to(ids[l], dists2[l]);
+      if (xyz != nullptr)  // from the slots just scanned, still in cache
+        for (int j = 0; j < k; ++j) {
+          const int s = ids[l][j];
+          const size_t at = static_cast<size_t>(s < 0 ? 0 : s);
+          xyz[l][j] = s < 0 ? kInf : impl_->x[at];
+          xyz[l][k + j] = s < 0 ? kInf : impl_->y[at];
+          xyz[l][2 * k + j] = s < 0 ? kInf : impl_->z[at];
+        }
       finish(k, ids[l], dists2[l], impl_->original);
     }
     return;
   }
 #endif
-  for (int l = 0; l < count; ++l) knn(queries[l], k, ids[l], dists2[l], max_dist2[l]);
+  for (int l = 0; l < count; ++l) {
+    knn(queries[l], k, ids[l], dists2[l], max_dist2[l]);
+    if (xyz != nullptr)
+      for (int j = 0; j < k; ++j)
+        for (int d = 0; d < 3; ++d) xyz[l][d * k + j] = ids[l][j] < 0 ? kInf : points_(d, ids[l][j]);
+  }
 }
 
 void KdTree::knn_all(int k, int* ids, float* dists2, float max_dist2) const {

@@ -125,19 +125,18 @@ void TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const floa
   const float* q[KdTree::kPacket];
   int* t_ids[KdTree::kPacket];
   float* t_d[KdTree::kPacket];
+  float* t_xyz[KdTree::kPacket];
   for (int l = 0; l < count; ++l) {
     q[l] = queries.col(which[l]).data();
     t_ids[l] = tracked_ids_.data() + which[l] * kk_;
     t_d[l] = tracked_d_.data() + which[l] * kk_;
+    t_xyz[l] = tracked_xyz_.data() + which[l] * 3 * kk_;
   }
-  tree_.knn_packet(count, q, kk_, t_ids, t_d, bounds);
+  tree_.knn_packet(count, q, kk_, t_ids, t_d, bounds, t_xyz);
   const float in_range2 = max_dist_ * max_dist_;
   for (int l = 0; l < count; ++l) {
     const Index i = which[l];
     anchors_.col(i) = queries.col(i);
-    float* xyz = tracked_xyz_.data() + i * 3 * kk_;
-    for (int j = 0; j < kk_; ++j)
-      for (int d = 0; d < 3; ++d) xyz[d * kk_ + j] = t_ids[l][j] >= 0 ? tree_.points()(d, t_ids[l][j]) : kInf;
     for (int j = 0; j < k_; ++j) {
       const bool in_range = t_ids[l][j] >= 0 && t_d[l][j] <= in_range2;
       ids_[i * k_ + j] = in_range ? t_ids[l][j] : -1;

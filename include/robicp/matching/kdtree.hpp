@@ -39,10 +39,11 @@ class KdTree {
   // Exact kNN of up to kPacket queries walked together: one visit of a node serves every query whose bound
   // still reaches its cell, which is cheaper than one walk each when the queries are close to each other.
   // Query j's answer goes to ids[j] / dists2[j] (k entries) as knn() with max_dist2[j] would give it (equal
-  // distances may come in another order). Returns nothing; empty slots are -1 / +inf as in knn.
+  // distances may come in another order). Returns nothing; empty slots are -1 / +inf as in knn. If xyz is
+  // given, xyz[j] receives the neighbours' coordinates: k x, then k y, then k z (+inf for an empty slot).
   static constexpr int kPacket = 8;
   void knn_packet(int count, const float* const* queries, int k, int* const* ids, float* const* dists2,
-                  const float* max_dist2) const;
+                  const float* max_dist2, float* const* xyz = nullptr) const;
 
   // kNN of every point of the tree itself (each is its own first neighbour): ids and dists2 hold k entries
   // per point, in the caller's order. Queries run in leaf order, each bounded by its predecessor's answer.
