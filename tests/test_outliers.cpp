@@ -739,5 +739,28 @@ TEST(RadixSelect, EqualsNthElementAndSort) {
     const size_t m = 1 + static_cast<size_t>(rng.uniform(0, static_cast<double>(n) - 1e-9));
     robicp::select_detail::smallest_sorted(v.data(), n, m, out, work);
     ASSERT_EQ(out, std::vector<float>(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(m))) << "n " << n << " m " << m;
+    // In place (the buffer holds the values), and all of them in one bucket (equal values).
+    std::vector<float> in_place = v;
+    ASSERT_EQ(robicp::select_detail::kth_smallest(in_place.data(), n, k, in_place), sorted[k]) << "in place, n " << n;
+    std::vector<float> same(n, v[0]);
+    ASSERT_EQ(robicp::select_detail::kth_smallest(same.data(), n, k, same), v[0]) << "equal values, n " << n;
+  }
+}
+
+// mad_scale (SIMD square roots, radix medians) equals its definition evaluated with nth_element, to the bit.
+TEST(RadixSelect, MadScaleEqualsItsDefinition) {
+  robicp::Rng rng(32);
+  std::vector<float> scratch;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Index n = 1 + static_cast<Eigen::Index>(rng.uniform(0, 3000));
+    Eigen::ArrayXf d(n);
+    for (Eigen::Index i = 0; i < n; ++i) d[i] = static_cast<float>(std::abs(rng.normal()) * 0.05 + rng.uniform(0, 1) * (i % 5 == 0));
+    std::vector<float> v(d.data(), d.data() + n);
+    const auto mid = v.begin() + n / 2;
+    std::nth_element(v.begin(), mid, v.end());
+    const double m2 = static_cast<double>(*mid) * *mid;
+    for (Eigen::Index i = 0; i < n; ++i) v[static_cast<size_t>(i)] = static_cast<float>(std::sqrt(std::abs(static_cast<double>(d[i]) * d[i] - m2)));
+    std::nth_element(v.begin(), mid, v.end());
+    ASSERT_EQ(robicp::mad_scale(d, scratch), static_cast<double>(*mid)) << "n " << n;
   }
 }

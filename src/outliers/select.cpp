@@ -32,18 +32,32 @@ float kth_smallest(const float* v, std::size_t n, std::size_t k, std::vector<flo
   const float* src = v;
   std::size_t count = n;
   for (int d = 0; d < 3; ++d) {
-    std::array<std::uint32_t, 2048> hist{};
-    for (std::size_t i = 0; i < count; ++i) ++hist[digit(key(src[i]), d)];
+    // Two interleaved histograms: ICP errors crowd into few buckets, and increments of one counter in a row
+    // wait for each other.
+    std::array<std::array<std::uint32_t, 2048>, 2> two{};
+    std::size_t i = 0;
+    for (; i + 1 < count; i += 2) {
+      ++two[0][digit(key(src[i]), d)];
+      ++two[1][digit(key(src[i + 1]), d)];
+    }
+    if (i < count) ++two[0][digit(key(src[i]), d)];
     std::uint32_t b = 0;
-    for (; k >= hist[b]; ++b) k -= hist[b];
+    for (; k >= two[0][b] + two[1][b]; ++b) k -= two[0][b] + two[1][b];
+    const std::size_t in_bucket = two[0][b] + two[1][b];
     prefix |= b << kShift[d];
     if (d == 2) break;
     // Keep the bucket's elements, compacted in place after the first pass (work may even hold v: an
-    // element is written at or before the position it is read from).
-    if (work.size() < hist[b]) work.resize(hist[b]);
+    // element is written at or before the position it is read from). Without a branch: a bucket holds a
+    // sizeable, unpredictable share of the errors.
+    if (work.size() < in_bucket) work.resize(in_bucket);
     std::size_t kept = 0;
-    for (std::size_t i = 0; i < count; ++i)
-      if (digit(key(src[i]), d) == b) work[kept++] = src[i];
+    float* out = work.data();
+    for (std::size_t j = 0; j < count; ++j) {
+      const float f = src[j];
+      out[kept] = f;
+      kept += digit(key(f), d) == b;
+      if (kept == in_bucket) break;  // the rest cannot be in it; also keeps the write inside work
+    }
     src = work.data();
     count = kept;
   }
