@@ -138,6 +138,7 @@ struct KdTree::Impl {
   std::vector<int> original;   // slot -> caller's id
   std::vector<Node> nodes;
   std::vector<float> x, y, z;  // coordinates by slot, padded with NaN to a whole block past the end
+  std::vector<float> leaf_box;  // per leaf (its index in nodes - see box_of): its points' lo x, y, z, hi x, y, z
   Eigen::Vector3f lo, hi;      // bounding box
 
   Impl(const Matrix3Xf& pts, int leaf) {
@@ -164,7 +165,17 @@ struct KdTree::Impl {
     const int me = static_cast<int>(nodes.size());
     nodes.emplace_back();
     if (node->child1 == nullptr && node->child2 == nullptr) {
-      nodes[static_cast<size_t>(me)] = {0, 0, -1 - static_cast<int>(node->node_type.lr.left), static_cast<int>(node->node_type.lr.right)};
+      const int begin = static_cast<int>(node->node_type.lr.left), end = static_cast<int>(node->node_type.lr.right);
+      nodes[static_cast<size_t>(me)] = {0, 0, -1 - begin, end};
+      // The leaf's points' box, stored where its node's lo / hi (unused by a leaf) point: lo = its offset.
+      const float offset = static_cast<float>(leaf_box.size() / 6);
+      nodes[static_cast<size_t>(me)].lo = offset;
+      float b[6] = {x[begin], y[begin], z[begin], x[begin], y[begin], z[begin]};
+      for (int j = begin; j < end; ++j) {
+        const float c[3] = {x[j], y[j], z[j]};
+        for (int d = 0; d < 3; ++d) b[d] = std::min(b[d], c[d]), b[3 + d] = std::max(b[3 + d], c[d]);
+      }
+      leaf_box.insert(leaf_box.end(), b, b + 6);
       return me;
     }
     copy_node(node->child1);
@@ -223,6 +234,7 @@ struct KdTree::Impl {
   void walk_packet(Packet<Result>& p, int at, const __m128 (&mind)[2], unsigned active) const {
     const Node& n = nodes[static_cast<size_t>(at)];
     if (n.a < 0) {
+      active &= near_box(p, n);
       for (unsigned m = active; m != 0; m &= m - 1) {
         const int l = __builtin_ctz(m);
         scan(p.query[l], -1 - n.a, n.b, *p.result[l]);
@@ -263,6 +275,26 @@ struct KdTree::Impl {
     }
     if ((active & reach) != 0) walk_packet(p, left ? at + 1 : n.b, child_mind, active & reach);
     for (int v = 0; v < 2; ++v) _mm_store_ps(p.off[dim] + 4 * v, old[v]);
+  }
+
+  // The lanes whose bound reaches the box of leaf n's points (tighter than its cell: ~40 % of the leaves a
+  // study iteration's walk reaches are not). A box's distance never exceeds its points' (same float operations
+  // on smaller gaps), so a lane skips no point its bound would take.
+  template <class Result>
+  unsigned near_box(const Packet<Result>& p, const Node& n) const {
+    const float* b = leaf_box.data() + 6 * static_cast<size_t>(n.lo);
+    unsigned near = 0;
+    for (int v = 0; v < 2; ++v) {
+      __m128 sum = _mm_setzero_ps();
+      for (int d = 0; d < 3; ++d) {
+        const __m128 qd = _mm_load_ps(p.q[d] + 4 * v);
+        const __m128 g = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_set1_ps(b[d]), qd), _mm_sub_ps(qd, _mm_set1_ps(b[3 + d]))),
+                                    _mm_setzero_ps());
+        sum = d == 0 ? _mm_mul_ps(g, g) : _mm_add_ps(sum, _mm_mul_ps(g, g));
+      }
+      near |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(sum, _mm_load_ps(p.worst + 4 * v)))) << (4 * v);
+    }
+    return near;
   }
 
   // Number of lanes in an 8-lane mask (no popcnt instruction in the x86-64 baseline).
