@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
+#include <memory>
 #include <filesystem>
 #include <fstream>
 
@@ -149,3 +151,27 @@ TEST(Resources, AddressSpaceLimitIsRespected) {
   EXPECT_EQ(WEXITSTATUS(status), 0) << "3: setrlimit failed, 4: the limit is not seen, 5: another error, 6: no error";
 #endif
 }
+
+#if !defined(ROBICP_ASAN) && defined(__GLIBC__)
+// After retain_freed_memory, a freed 8 MiB buffer is reused: allocating and filling it again takes almost no
+// page faults (2 048 per round if it went back to the kernel). Not under ASan, whose allocator is its own.
+TEST(Memory, RetainedBuffersComeBackWithoutPageFaults) {
+  retain_freed_memory();
+  static char* volatile sink;
+  auto round = [] {
+    constexpr size_t kBytes = size_t(8) << 20;
+    std::unique_ptr<char[]> p(new char[kBytes]);
+    std::memset(p.get(), 1, kBytes);
+    sink = p.get();
+  };
+  auto faults = [] {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_minflt;
+  };
+  round();
+  const long before = faults();
+  for (int i = 0; i < 5; ++i) round();
+  EXPECT_LT(faults() - before, 200);
+}
+#endif

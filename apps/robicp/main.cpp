@@ -6,6 +6,7 @@
 #include "robicp/util/memory.hpp"
 
 int main(int argc, char** argv) {
+  robicp::retain_freed_memory();  // study, map and register free and reallocate buffers per registration
   CLI::App app{"robicp: robust point cloud registration (ICP with the 14 outlier filters of Babin et al. 2019)"};
   app.require_subcommand(1);
   robicp::cli::add_register_command(app);

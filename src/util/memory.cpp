@@ -1,6 +1,9 @@
 #include "robicp/util/memory.hpp"
 
 #include <sys/resource.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <cstdio>
@@ -79,6 +82,13 @@ void require_memory(std::uint64_t bytes, const std::string& what, const std::str
   if (bytes <= avail) return;
   throw MemoryError(what + " needs about " + format_bytes(bytes) + " of memory, " + format_bytes(avail) +
                     " available" + advice);
+}
+
+void retain_freed_memory() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
 }
 
 }  // namespace robicp

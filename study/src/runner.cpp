@@ -14,6 +14,7 @@
 #include "robicp/study/cluster/plan_file.hpp"
 #include "robicp/study/progress.hpp"
 #include "robicp/study/results_db.hpp"
+#include "robicp/util/memory.hpp"
 #include "robicp/util/perturbation.hpp"
 #include "robicp/util/random.hpp"
 
@@ -119,6 +120,7 @@ std::vector<std::int64_t> todo_of(const Plan& plan, int pair, const std::vector<
 
 RunSummary run_study(const Plan& plan, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
+  retain_freed_memory();  // workers allocate and free buffers per registration
   ResultsDb db(opt.database);
   const std::string text = plan.to_text(), stored = db.meta("plan");
   const std::string shard = opt.shard >= 0 ? std::to_string(opt.shard) + "/" + std::to_string(opt.shards) : "all";

@@ -24,4 +24,10 @@ std::string format_bytes(std::uint64_t bytes);
 // Throws MemoryError "<what> needs about N of memory, M available<advice>" if `bytes` > available_memory().
 void require_memory(std::uint64_t bytes, const std::string& what, const std::string& advice = "");
 
+// Keeps the memory this process frees for its own reuse instead of returning it to the kernel (glibc: blocks
+// up to 32 MiB come from the heap, which is trimmed only above 1 GiB free). A registration allocates and frees
+// a few MiB of buffers; given back each time, they returned as page faults, which cost 17 % of a study on
+// this VM class (measured). The study runner and the CLI call it; a program with many registrations may too.
+void retain_freed_memory();
+
 }  // namespace robicp
