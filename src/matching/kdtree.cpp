@@ -1,6 +1,7 @@
 #include "robicp/matching/kdtree.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <nanoflann.hpp>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -138,7 +139,7 @@ struct KdTree::Impl {
   std::vector<int> original;   // slot -> caller's id
   std::vector<Node> nodes;
   std::vector<float> x, y, z;  // coordinates by slot, padded with NaN to a whole block past the end
-  std::vector<float> leaf_box;  // per leaf (its index in nodes - see box_of): its points' lo x, y, z, hi x, y, z
+  std::vector<float> leaf_box;  // per leaf, in node order: its points' lo x, y, z, hi x, y, z (see box_of)
   Eigen::Vector3f lo, hi;      // bounding box
 
   Impl(const Matrix3Xf& pts, int leaf) {
@@ -167,9 +168,9 @@ struct KdTree::Impl {
     if (node->child1 == nullptr && node->child2 == nullptr) {
       const int begin = static_cast<int>(node->node_type.lr.left), end = static_cast<int>(node->node_type.lr.right);
       nodes[static_cast<size_t>(me)] = {0, 0, -1 - begin, end};
-      // The leaf's points' box, stored where its node's lo / hi (unused by a leaf) point: lo = its offset.
-      const float offset = static_cast<float>(leaf_box.size() / 6);
-      nodes[static_cast<size_t>(me)].lo = offset;
+      // The leaf's points' box; its position goes, as an int's bits, in the node's lo (unused by a leaf).
+      const int at = static_cast<int>(leaf_box.size());
+      std::memcpy(&nodes[static_cast<size_t>(me)].lo, &at, sizeof at);
       float b[6] = {x[begin], y[begin], z[begin], x[begin], y[begin], z[begin]};
       for (int j = begin; j < end; ++j) {
         const float c[3] = {x[j], y[j], z[j]};
@@ -277,12 +278,18 @@ struct KdTree::Impl {
     for (int v = 0; v < 2; ++v) _mm_store_ps(p.off[dim] + 4 * v, old[v]);
   }
 
+  const float* box_of(const Node& leaf) const {
+    int at;
+    std::memcpy(&at, &leaf.lo, sizeof at);
+    return leaf_box.data() + at;
+  }
+
   // The lanes whose bound reaches the box of leaf n's points (tighter than its cell: ~40 % of the leaves a
   // study iteration's walk reaches are not). A box's distance never exceeds its points' (same float operations
   // on smaller gaps), so a lane skips no point its bound would take.
   template <class Result>
   unsigned near_box(const Packet<Result>& p, const Node& n) const {
-    const float* b = leaf_box.data() + 6 * static_cast<size_t>(n.lo);
+    const float* b = box_of(n);
     unsigned near = 0;
     for (int v = 0; v < 2; ++v) {
       __m128 sum = _mm_setzero_ps();
