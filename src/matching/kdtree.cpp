@@ -278,6 +278,7 @@ struct KdTree::Impl {
     for (int v = 0; v < 2; ++v) _mm_store_ps(p.off[dim] + 4 * v, old[v]);
   }
 
+  // Leaf's points' box: lo x, y, z, hi x, y, z.
   const float* box_of(const Node& leaf) const {
     int at;
     std::memcpy(&at, &leaf.lo, sizeof at);
@@ -335,8 +336,8 @@ struct KdTree::Impl {
 #endif
 
   // Offers the points of slots [begin, end) closer than the current k-th: distances of up to 64 points in
-  // SIMD, 8 at a time, one bit mask of those below the bound at entry, then only those (re-tested: the bound
-  // shrinks as they go in). One branch per 64 points instead of one per 8: those branches mispredicted.
+  // SIMD, 8 at a time, one bit mask of those below the bound at entry, then only those (offer: a no-op for one
+  // the shrinking bound has passed). One branch per 64 points instead of one per 8: those mispredicted.
   template <class Result>
   void scan(const float* q, int begin, int end, Result& result) const {
 #if defined(__SSE2__)

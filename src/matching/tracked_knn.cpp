@@ -13,16 +13,22 @@ constexpr int kMaxTracked = 65;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kReach = 1.25f;  // search radius / max_dist
 
+// Squared distances from q to 4 tracked members (xyz: 4 x, 4 y, 4 z), as the tree's scan computes them.
+void four_distances(const float* q, const float* xyz, float* d) {
+  for (int j = 0; j < 4; ++j) {
+    const float dx = xyz[j] - q[0], dy = xyz[4 + j] - q[1], dz = xyz[8 + j] - q[2];
+    d[j] = dx * dx + dy * dy + dz * dz;
+  }
+}
+
 // kk = 4 (the paper's k = 3): a 5-comparator sorting network on keys (distance bits, member index), which
 // orders as a stable insertion sort does, without its data-dependent branches. Invalid members sort last.
-int sorted_four(const float* q, const int* t_ids, const float* x, const float* y, const float* z, int* ids,
-                float* d2) {
+int sorted_four(const float* q, const int* t_ids, const float* xyz, int* ids, float* d2) {
   float d[4];
+  four_distances(q, xyz, d);
   std::uint64_t key[4];
   int members = 0;
   for (int j = 0; j < 4; ++j) {
-    const float dx = x[j] - q[0], dy = y[j] - q[1], dz = z[j] - q[2];
-    d[j] = dx * dx + dy * dy + dz * dz;
     std::uint32_t bits;  // distances are >= +0: their bit patterns are in their order
     std::memcpy(&bits, &d[j], sizeof bits);
     const bool valid = t_ids[j] >= 0;
@@ -152,12 +158,8 @@ void TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const floa
 // smallest new distance, taken without sorting; most queries fail it (82-97 % of an ICP iteration's until the
 // last few), and only those that pass sort their members. Sets `bound` as reuse does.
 bool TrackedKnn::may_skip_three(const float* q, Index i, float outsider_min, float& bound) const {
-  const float* x = tracked_xyz_.data() + i * 12;
   float d[4];
-  for (int j = 0; j < 4; ++j) {
-    const float dx = x[j] - q[0], dy = x[4 + j] - q[1], dz = x[8 + j] - q[2];
-    d[j] = dx * dx + dy * dy + dz * dz;
-  }
+  four_distances(q, tracked_xyz_.data() + i * 12, d);
   const float hi01 = std::max(d[0], d[1]), lo01 = std::min(d[0], d[1]);
   const float hi23 = std::max(d[2], d[3]), lo23 = std::min(d[2], d[3]);
   bound = KdTree::bound_covering(std::max(hi01, hi23));
@@ -173,7 +175,7 @@ int TrackedKnn::member_distances(const float* q, Index i, int* ids, float* d2) c
   const float* x = tracked_xyz_.data() + i * 3 * kk_;
   const float* y = x + kk_;
   const float* z = y + kk_;
-  if (kk_ == 4) return sorted_four(q, t_ids, x, y, z, ids, d2);
+  if (kk_ == 4) return sorted_four(q, t_ids, x, ids, d2);
   int members = 0;
   for (int j = 0; j < kk_; ++j) {
     if (t_ids[j] < 0) continue;
@@ -190,7 +192,7 @@ int TrackedKnn::member_distances(const float* q, Index i, int* ids, float* d2) c
   return members;
 }
 
-// The true (and the answer written) if no outsider can have come closer.
+// True (and the answer written: the members' new distances) if no outsider can have come closer.
 bool TrackedKnn::reuse(const float* q, Index i, float& bound) {
   const Eigen::Map<const Eigen::Vector3f> p(q);
   const float moved = (p - anchors_.col(i)).norm();
