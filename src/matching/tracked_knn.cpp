@@ -23,9 +23,7 @@ void four_distances(const float* q, const float* xyz, float* d) {
 
 // kk = 4 (the paper's k = 3): a 5-comparator sorting network on keys (distance bits, member index), which
 // orders as a stable insertion sort does, without its data-dependent branches. Invalid members sort last.
-int sorted_four(const float* q, const int* t_ids, const float* xyz, int* ids, float* d2) {
-  float d[4];
-  four_distances(q, xyz, d);
+int sorted_four(const float* d, const int* t_ids, int* ids, float* d2) {
   std::uint64_t key[4];
   int members = 0;
   for (int j = 0; j < 4; ++j) {
@@ -154,12 +152,10 @@ void TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const floa
   count = 0;
 }
 
-// k = 3 with a full set of 4 (the paper's matcher): the test below needs only the largest and the third
-// smallest new distance, taken without sorting; most queries fail it (82-97 % of an ICP iteration's until the
-// last few), and only those that pass sort their members. Sets `bound` as reuse does.
-bool TrackedKnn::may_skip_three(const float* q, Index i, float outsider_min, float& bound) const {
-  float d[4];
-  four_distances(q, tracked_xyz_.data() + i * 12, d);
+// k = 3 with a full set of 4 (the paper's matcher), from the 4 new distances d: reuse's test needs only the
+// largest and the third smallest, taken without sorting; most queries fail it (82-97 % of an ICP iteration's
+// until the last few), and only those that pass sort their members. Sets `bound` as reuse does.
+bool TrackedKnn::may_skip_three(const float* d, float outsider_min, float& bound) const {
   const float hi01 = std::max(d[0], d[1]), lo01 = std::min(d[0], d[1]);
   const float hi23 = std::max(d[2], d[3]), lo23 = std::min(d[2], d[3]);
   bound = KdTree::bound_covering(std::max(hi01, hi23));
@@ -169,13 +165,12 @@ bool TrackedKnn::may_skip_three(const float* q, Index i, float outsider_min, flo
 }
 
 // The members' new squared distances from q, closest first (equal ones in tracked order), into ids / d2;
-// returns how many members there are. Coordinates come from the tracked set: no gather from the tree.
+// returns how many members there are (kk = 4 goes through sorted_four). Coordinates come from the tracked set.
 int TrackedKnn::member_distances(const float* q, Index i, int* ids, float* d2) const {
   const int* t_ids = tracked_ids_.data() + i * kk_;
   const float* x = tracked_xyz_.data() + i * 3 * kk_;
   const float* y = x + kk_;
   const float* z = y + kk_;
-  if (kk_ == 4) return sorted_four(q, t_ids, x, ids, d2);
   int members = 0;
   for (int j = 0; j < kk_; ++j) {
     if (t_ids[j] < 0) continue;
@@ -203,10 +198,17 @@ bool TrackedKnn::reuse(const float* q, Index i, float& bound) {
   const float d_out = t_ids[kk_ - 1] >= 0 ? t_d[kk_ - 1] : max_dist_ * kReach;
   const float outsider_min = d_out - moved;
 
-  if (k_ == 3 && kk_ == 4 && t_ids[3] >= 0 && !may_skip_three(q, i, outsider_min, bound)) return false;
   int ids[kMaxTracked];
   float d2[kMaxTracked];
-  const int members = member_distances(q, i, ids, d2);
+  int members;
+  if (kk_ == 4) {  // the paper's k = 3: four distances, computed once
+    float d[4];
+    four_distances(q, tracked_xyz_.data() + i * 12, d);
+    if (k_ == 3 && t_ids[3] >= 0 && !may_skip_three(d, outsider_min, bound)) return false;
+    members = sorted_four(d, t_ids, ids, d2);
+  } else {
+    members = member_distances(q, i, ids, d2);
+  }
   // The kk members (distinct: one search's answer) bound the kk-th neighbour.
   if (members == kk_) bound = KdTree::bound_covering(d2[kk_ - 1]);
   const int have = std::min(members, k_);

@@ -37,7 +37,7 @@ class TrackedKnn {
   void search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count);
   bool reuse(const float* q, Index i, float& bound);
   int member_distances(const float* q, Index i, int* ids, float* d2) const;
-  bool may_skip_three(const float* q, Index i, float outsider_min, float& bound) const;
+  bool may_skip_three(const float* d, float outsider_min, float& bound) const;
 
   const KdTree& tree_;
   int k_, kk_;        // matches kept; neighbours tracked (k + 1 when the tree has them)
