@@ -14,8 +14,9 @@ namespace robicp {
 namespace {
 
 // Leaf size of the neighbourhood tree: k = 20 searches scan several leaves; 32 and 64 beat 16 by 5-8 % and 8 or
-// 128 lose (BM_Filter*, session 5), fewer levels also shorten nanoflann's build.
-constexpr int kTreeLeaf = 32;
+// 128 lose (BM_Filter*, session 5). 64 searches as fast as 32 and its build (nanoflann) is 1 ms shorter at
+// 37 k points (session 8).
+constexpr int kTreeLeaf = 64;
 
 // PCA of one neighbourhood, with what libpointmatcher derives from it.
 struct Pca {
@@ -70,6 +71,13 @@ int compact(int* ids, int k) {
   return n;
 }
 
+// r^3 in double, rounded once (a float's square is exact in double): std::pow(r, 3) up to its last bit (no float
+// density of 2e7 random radii differed), at a fraction of its cost (pow was 2 % of the filter).
+double cube(float r) {
+  const double r2 = static_cast<double>(r) * r;
+  return r2 * r;
+}
+
 // The descriptors being produced, allocated once for the whole cloud.
 struct Outputs {
   Matrix3Xf normals;
@@ -87,7 +95,7 @@ struct Outputs {
     if (o.keep_normals) normals.col(i) = pca.vectors.col(0);
     // libpointmatcher: neighbours / volume of the sphere reaching the farthest one from their mean; 0 if degenerate.
     if (o.keep_densities)
-      densities(0, i) = pca.degenerate ? 0.f : static_cast<float>(n / (4.0 / 3.0 * M_PI * std::pow(pca.radius, 3)));
+      densities(0, i) = pca.degenerate ? 0.f : static_cast<float>(n / (4.0 / 3.0 * M_PI * cube(pca.radius)));
     if (o.keep_eigen_values) eig_values.col(i) = pca.values;
     if (o.keep_eigen_vectors) eig_vectors.col(i) = Eigen::Map<const Eigen::Matrix<float, 9, 1>>(pca.vectors.data());
     // libpointmatcher marks degenerate points with the largest size_t.
