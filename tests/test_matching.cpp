@@ -209,44 +209,50 @@ TEST(KdTree, AllKnnMatchesPerPointQueries) {
 }
 
 // Queries walked as one packet get what each gets alone: every count of lanes, k on both sides of the
-// branch-free insertion's limit, bounds from none to tight, queries near and far from the cloud.
+// branch-free insertion's limit, bounds from none to tight, queries near and far from the cloud; with the
+// packet search's AVX2 copy (where the CPU has it) and with the baseline copy.
 TEST(KdTree, PacketMatchesSingleQueries) {
   const Matrix3Xf pts = random_points(3000, 11, 5.f);
   const KdTree tree(pts, 16);
   const Matrix3Xf queries = random_points(400, 12, 7.f);
-  for (int k : {1, 4, 20, 32, 33}) {
-    for (int count = 1; count <= KdTree::kPacket; ++count) {
-      for (Index first = 0; first + count <= queries.cols(); first += 37) {
-        const float* q[KdTree::kPacket];
-        std::vector<std::vector<int>> ids(count, std::vector<int>(k));
-        std::vector<std::vector<float>> d2(count, std::vector<float>(k));
-        int* id_ptr[KdTree::kPacket];
-        float* d2_ptr[KdTree::kPacket];
-        float bounds[KdTree::kPacket];
-        std::vector<std::vector<float>> xyz(count, std::vector<float>(3 * k));
-        float* xyz_ptr[KdTree::kPacket];
-        for (int l = 0; l < count; ++l) {
-          q[l] = queries.col(first + l).data();
-          id_ptr[l] = ids[l].data();
-          d2_ptr[l] = d2[l].data();
-          xyz_ptr[l] = xyz[l].data();
-          bounds[l] = l % 3 == 0 ? std::numeric_limits<float>::infinity() : 0.3f * static_cast<float>(l);
-        }
-        tree.knn_packet(count, q, k, id_ptr, d2_ptr, bounds, xyz_ptr);
-        for (int l = 0; l < count; ++l) {
-          for (int j = 0; j < k; ++j)
-            for (int d = 0; d < 3; ++d)
-              ASSERT_EQ(xyz[l][d * k + j], ids[l][j] < 0 ? std::numeric_limits<float>::infinity() : pts(d, ids[l][j]))
-                  << "neighbour coordinates, k " << k << " lane " << l << " rank " << j;
-          std::vector<int> alone_ids(k);
-          std::vector<float> alone_d2(k);
-          tree.knn(q[l], k, alone_ids.data(), alone_d2.data(), bounds[l]);
-          ASSERT_EQ(ids[l], alone_ids) << "k " << k << " lane " << l << " of " << count;
-          ASSERT_EQ(d2[l], alone_d2);
+  for (const bool avx2 : {true, false}) {
+    KdTree::allow_avx2(avx2);
+    for (int k : {1, 4, 5, 8, 9, 20, 32, 33}) {
+      for (int count = 1; count <= KdTree::kPacket; ++count) {
+        for (Index first = 0; first + count <= queries.cols(); first += 37) {
+          const float* q[KdTree::kPacket];
+          std::vector<std::vector<int>> ids(count, std::vector<int>(k));
+          std::vector<std::vector<float>> d2(count, std::vector<float>(k));
+          int* id_ptr[KdTree::kPacket];
+          float* d2_ptr[KdTree::kPacket];
+          float bounds[KdTree::kPacket];
+          std::vector<std::vector<float>> xyz(count, std::vector<float>(3 * k));
+          float* xyz_ptr[KdTree::kPacket];
+          for (int l = 0; l < count; ++l) {
+            q[l] = queries.col(first + l).data();
+            id_ptr[l] = ids[l].data();
+            d2_ptr[l] = d2[l].data();
+            xyz_ptr[l] = xyz[l].data();
+            bounds[l] = l % 3 == 0 ? std::numeric_limits<float>::infinity() : 0.3f * static_cast<float>(l);
+          }
+          tree.knn_packet(count, q, k, id_ptr, d2_ptr, bounds, xyz_ptr);
+          for (int l = 0; l < count; ++l) {
+            for (int j = 0; j < k; ++j)
+              for (int d = 0; d < 3; ++d)
+                ASSERT_EQ(xyz[l][d * k + j],
+                          ids[l][j] < 0 ? std::numeric_limits<float>::infinity() : pts(d, ids[l][j]))
+                    << "neighbour coordinates, k " << k << " lane " << l << " rank " << j;
+            std::vector<int> alone_ids(k);
+            std::vector<float> alone_d2(k);
+            tree.knn(q[l], k, alone_ids.data(), alone_d2.data(), bounds[l]);
+            ASSERT_EQ(ids[l], alone_ids) << "k " << k << " lane " << l << " of " << count << ", avx2 " << avx2;
+            ASSERT_EQ(d2[l], alone_d2);
+          }
         }
       }
     }
   }
+  KdTree::allow_avx2(true);
 }
 
 TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursClose) {

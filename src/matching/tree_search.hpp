@@ -1,0 +1,424 @@
+// The kd-tree's searches, compiled once per instruction set: kdtree.cpp includes this file for the baseline
+// (SSE2), kdtree_avx2.cpp for AVX2, each in its own namespace ROBICP_ISA so that the two copies never mix.
+// Only our own code is in here (no std:: or Eigen templates: the linker could pick their out-of-line copies
+// from the AVX2 object for baseline callers).
+//
+// Same walk as nanoflann's searchLevel (incremental distance to the cell, nearer child first, strict offers
+// against the current k-th), so the same answers, without the adaptor's indirections.
+#include <stdint.h>
+
+#include "tree_view.hpp"
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+#ifndef ROBICP_ISA
+#error "define ROBICP_ISA (the namespace of this copy) before including tree_search.hpp"
+#endif
+
+namespace robicp::detail::ROBICP_ISA {
+
+constexpr int kBlock = 8;  // points scanned at once in a leaf
+constexpr float kInf = __builtin_inff();
+
+// k-best result set whose bound starts at `bound`: the max distance, or a distance that k known points are
+// within (so the search prunes from the first node).
+class BoundedKnn {
+ public:
+  BoundedKnn(int k, int* ids, float* d2, float bound) : k_(k), ids_(ids), d2_(d2) {
+    for (int j = 0; j < k_; ++j) ids_[j] = -1;
+    for (int j = 0; j < k_; ++j) d2_[j] = bound;
+  }
+  // Inserts (dist, id), closer than the current k-th (the only offers a leaf scan makes), keeping the k
+  // best sorted.
+  void addPoint(float dist, int id) {
+    int i = k_ - 1;
+    for (; i > 0 && d2_[i - 1] > dist; --i) {
+      d2_[i] = d2_[i - 1];
+      ids_[i] = ids_[i - 1];
+    }
+    d2_[i] = dist;
+    ids_[i] = id;
+  }
+  void offer(float dist, int id) {
+    if (dist < worstDist()) addPoint(dist, id);
+  }
+  float worstDist() const { return d2_[k_ - 1]; }
+
+ private:
+  int k_;
+  int* ids_;
+  float* d2_;
+};
+
+#if defined(__SSE2__)
+// The k <= 32 best of a SIMD k-best list, sorted, in lanes (Derived::addPoint inserts).
+template <class Derived>
+class SortedLanes {
+ public:
+  static constexpr int kMax = 32;
+
+  // A scan's candidate, inserted without re-testing it against the k-th: the insertion is a no-op for a
+  // distance not below it (lanes past k - 1 are never read), and cheaper than the mispredicted test, even at
+  // k = 20 (BM_Filter*: -5 %).
+  void offer(float dist, int id) { static_cast<Derived*>(this)->addPoint(dist, id); }
+  float worstDist() const { return d2_[k_ - 1]; }
+  void copy_to(int* ids, float* d2) const {
+    for (int j = 0; j < k_; ++j) ids[j] = ids_[j], d2[j] = d2_[j];
+  }
+
+ protected:
+  int k_ = 0, vecs_ = 0;
+  alignas(32) float d2_[kMax];
+  alignas(32) int ids_[kMax];
+};
+
+// BoundedKnn's k best for k <= 32, inserted without branches: 4 lanes at a time, every lane takes
+// min(own, max(left neighbour, new)) -- the sorted array shifted right from the first lane above the new
+// distance -- and the ids follow the same lane masks. Same order as BoundedKnn (a new point goes after
+// equal ones); the element-shift loop and its mispredicted exit were ~40 % of an all-kNN walk at k = 20.
+class SimdKnn : public SortedLanes<SimdKnn> {
+ public:
+  SimdKnn() = default;
+  SimdKnn(int k, float bound) { reset(k, bound); }
+  void reset(int k, float bound) {
+    k_ = k;
+    vecs_ = (k + 3) / 4;
+    for (int v = 0; v < vecs_; ++v) {
+      _mm_store_ps(d2_ + 4 * v, _mm_set1_ps(bound));
+      _mm_store_si128(reinterpret_cast<__m128i*>(ids_) + v, _mm_set1_epi32(-1));
+    }
+  }
+  void addPoint(float dist, int id) {
+    const __m128 d = _mm_set1_ps(dist);
+    const __m128i nid = _mm_set1_epi32(id);
+    __m128i prev_d = _mm_setzero_si128(), prev_id = _mm_setzero_si128();  // lane 0's left: 0 <= any distance
+    auto* ids = reinterpret_cast<__m128i*>(ids_);
+    for (int v = 0; v < vecs_; ++v) {
+      const __m128i own_d = _mm_load_si128(reinterpret_cast<const __m128i*>(d2_) + v), own_id = ids[v];
+      const __m128 own = _mm_castsi128_ps(own_d);
+      const __m128 left = _mm_castsi128_ps(_mm_or_si128(_mm_slli_si128(own_d, 4), _mm_srli_si128(prev_d, 12)));
+      const __m128i left_id = _mm_or_si128(_mm_slli_si128(own_id, 4), _mm_srli_si128(prev_id, 12));
+      const __m128i moves = _mm_castps_si128(_mm_cmpgt_ps(own, d));     // lanes at or after the new one
+      const __m128i shifted = _mm_castps_si128(_mm_cmpgt_ps(left, d));  // lanes after it
+      _mm_store_ps(d2_ + 4 * v, _mm_min_ps(own, _mm_max_ps(left, d)));
+      const __m128i moved_id = _mm_or_si128(_mm_and_si128(shifted, left_id), _mm_andnot_si128(shifted, nid));
+      ids[v] = _mm_or_si128(_mm_and_si128(moves, moved_id), _mm_andnot_si128(moves, own_id));
+      prev_d = own_d;
+      prev_id = own_id;
+    }
+  }
+};
+#endif
+
+#if defined(__AVX2__)
+// SimdKnn with 8 lanes (AVX2): the shift right by one lane is a lane rotation whose lane 0 takes the previous
+// vector's lane 7. Same order and answers as SimdKnn; k = 20 takes 3 vectors instead of 5 (all-kNN -9 %).
+class SimdKnn8 : public SortedLanes<SimdKnn8> {
+ public:
+  void reset(int k, float bound) {
+    k_ = k;
+    vecs_ = (k + 7) / 8;
+    for (int v = 0; v < vecs_; ++v) {
+      _mm256_store_ps(d2_ + 8 * v, _mm256_set1_ps(bound));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(ids_) + v, _mm256_set1_epi32(-1));
+    }
+  }
+  void addPoint(float dist, int id) {
+    const __m256 d = _mm256_set1_ps(dist);
+    const __m256i nid = _mm256_set1_epi32(id);
+    const __m256i rotate = _mm256_setr_epi32(7, 0, 1, 2, 3, 4, 5, 6);
+    __m256 prev = _mm256_setzero_ps();  // lane 0's left: 0 <= any distance
+    __m256i prev_id = _mm256_setzero_si256();
+    auto* ids = reinterpret_cast<__m256i*>(ids_);
+    for (int v = 0; v < vecs_; ++v) {
+      const __m256 own = _mm256_load_ps(d2_ + 8 * v);
+      const __m256i own_id = _mm256_load_si256(ids + v);
+      const __m256 own_rot = _mm256_permutevar8x32_ps(own, rotate);
+      const __m256i own_rot_id = _mm256_permutevar8x32_epi32(own_id, rotate);
+      const __m256 left = _mm256_blend_ps(own_rot, prev, 0x01);
+      const __m256i left_id = _mm256_blend_epi32(own_rot_id, prev_id, 0x01);
+      const __m256i moves = _mm256_castps_si256(_mm256_cmp_ps(own, d, _CMP_GT_OQ));     // at or after the new one
+      const __m256i shifted = _mm256_castps_si256(_mm256_cmp_ps(left, d, _CMP_GT_OQ));  // after it
+      _mm256_store_ps(d2_ + 8 * v, _mm256_min_ps(own, _mm256_max_ps(left, d)));
+      _mm256_store_si256(ids + v, _mm256_blendv_epi8(own_id, _mm256_blendv_epi8(nid, left_id, shifted), moves));
+      prev = own_rot;
+      prev_id = own_rot_id;
+    }
+  }
+};
+#endif
+
+// A search over the flat tree (member functions so the walk reads as one piece).
+struct Walker {
+  using Node = TreeView::Node;
+  const Node* nodes;
+  const float *x, *y, *z;  // coordinates by slot
+  const float* leaf_box;
+  const float *lo, *hi;    // bounding box
+  bool empty;
+
+  explicit Walker(const TreeView& t)
+      : nodes(t.nodes), x(t.x), y(t.y), z(t.z), leaf_box(t.leaf_box), lo(t.lo), hi(t.hi), empty(t.node_count == 0) {}
+
+  template <class Result>
+  void search(const float* q, Result& result) const {
+    if (empty) return;
+    float off[3], mind = 0;
+    for (int d = 0; d < 3; ++d) {
+      const float o = q[d] < lo[d] ? q[d] - lo[d] : q[d] > hi[d] ? q[d] - hi[d] : 0.f;
+      off[d] = o * o;
+      mind += off[d];
+    }
+    walk(q, 0, mind, off, result);
+  }
+
+  template <class Result>
+  void walk(const float* q, int at, float mind, float* off, Result& result) const {
+    const Node& n = nodes[at];
+    if (n.a < 0) return scan(q, -1 - n.a, n.b, result);
+    const int dim = n.a;
+    const float d1 = q[dim] - n.lo, d2 = q[dim] - n.hi;
+    const bool left = d1 + d2 < 0;
+    const float cut = left ? d2 * d2 : d1 * d1;
+    walk(q, left ? at + 1 : n.b, mind, off, result);
+    const float old = off[dim];
+    mind += cut - old;
+    if (mind <= result.worstDist()) {
+      off[dim] = cut;
+      walk(q, left ? n.b : at + 1, mind, off, result);
+      off[dim] = old;
+    }
+  }
+
+#if defined(__SSE2__)
+  // Up to 8 queries walking together, in two SSE vectors of 4 lanes: per lane its coordinates, its
+  // incremental distance to the current cell (per-dimension offsets as in walk), its bound and its result.
+  template <class Result>
+  struct Packet {
+    static constexpr int kLanes = 8;
+    alignas(16) float q[3][kLanes];
+    alignas(16) float off[3][kLanes];
+    alignas(16) float worst[kLanes];
+    Result* result[kLanes];
+    const float* query[kLanes];
+  };
+
+  // One node for the lanes in `active` (bit l: lane l), whose distances to the node's cell are `mind`.
+  // Each lane prunes on its own bound exactly as walk does; the two children go in the order most lanes
+  // prefer (a lane whose near child comes second only sees a looser bound there, never a wrong answer).
+  template <class Result>
+  void walk_packet(Packet<Result>& p, int at, const __m128 (&mind)[2], unsigned active) const {
+    const Node& n = nodes[at];
+    if (n.a < 0) {
+      active &= near_box(p, n);
+      for (unsigned m = active; m != 0; m &= m - 1) {
+        const int l = __builtin_ctz(m);
+        scan(p.query[l], -1 - n.a, n.b, *p.result[l]);
+        p.worst[l] = p.result[l]->worstDist();
+      }
+      return;
+    }
+    const int dim = n.a;
+    __m128 d1[2], d2[2];
+    unsigned left_near = 0;
+    for (int v = 0; v < 2; ++v) {
+      const __m128 qd = _mm_load_ps(p.q[dim] + 4 * v);
+      d1[v] = _mm_sub_ps(qd, _mm_set1_ps(n.lo));
+      d2[v] = _mm_sub_ps(qd, _mm_set1_ps(n.hi));
+      left_near |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(_mm_add_ps(d1[v], d2[v]), _mm_setzero_ps()))) << (4 * v);
+    }
+    const bool left_first = 2 * lanes(left_near & active) >= lanes(active);
+    visit_child(p, n, at, dim, mind, active, left_near, d1, d2, left_first);
+    visit_child(p, n, at, dim, mind, active, left_near, d1, d2, !left_first);
+  }
+
+  // The left (at + 1) or right (n.b) child of node n for the lanes still within their bound of its cell: lanes
+  // on its side keep their offset along dim, the others take the distance to the split (walk's `cut`).
+  template <class Result>
+  void visit_child(Packet<Result>& p, const Node& n, int at, int dim, const __m128 (&mind)[2], unsigned active,
+                   unsigned left_near, const __m128 (&d1)[2], const __m128 (&d2)[2], bool left) const {
+    const unsigned near = left ? left_near : ~left_near;
+    __m128 child_mind[2], old[2];
+    unsigned reach = 0;
+    for (int v = 0; v < 2; ++v) {
+      old[v] = _mm_load_ps(p.off[dim] + 4 * v);
+      const __m128 cut = left ? _mm_mul_ps(d1[v], d1[v]) : _mm_mul_ps(d2[v], d2[v]);
+      const __m128 keep = _mm_castsi128_ps(lane_mask((near >> (4 * v)) & 15u));
+      const __m128 off = _mm_or_ps(_mm_and_ps(keep, old[v]), _mm_andnot_ps(keep, cut));
+      child_mind[v] = _mm_add_ps(mind[v], _mm_sub_ps(off, old[v]));  // walk's mind + (cut - old); + 0 if kept
+      _mm_store_ps(p.off[dim] + 4 * v, off);
+      reach |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(child_mind[v], _mm_load_ps(p.worst + 4 * v)))) << (4 * v);
+    }
+    if ((active & reach) != 0) walk_packet(p, left ? at + 1 : n.b, child_mind, active & reach);
+    for (int v = 0; v < 2; ++v) _mm_store_ps(p.off[dim] + 4 * v, old[v]);
+  }
+
+  // Leaf's points' box: lo x, y, z, hi x, y, z.
+  const float* box_of(const Node& leaf) const {
+    int at;
+    __builtin_memcpy(&at, &leaf.lo, sizeof at);
+    return leaf_box + at;
+  }
+
+  // The lanes whose bound reaches the box of leaf n's points (tighter than its cell: ~40 % of the leaves a
+  // study iteration's walk reaches are not). A box's distance never exceeds its points' (same float operations
+  // on smaller gaps), so a lane skips no point its bound would take.
+  template <class Result>
+  unsigned near_box(const Packet<Result>& p, const Node& n) const {
+    const float* b = box_of(n);
+    unsigned near = 0;
+    for (int v = 0; v < 2; ++v) {
+      __m128 sum = _mm_setzero_ps();
+      for (int d = 0; d < 3; ++d) {
+        const __m128 qd = _mm_load_ps(p.q[d] + 4 * v);
+        const __m128 g = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_set1_ps(b[d]), qd), _mm_sub_ps(qd, _mm_set1_ps(b[3 + d]))),
+                                    _mm_setzero_ps());
+        sum = d == 0 ? _mm_mul_ps(g, g) : _mm_add_ps(sum, _mm_mul_ps(g, g));
+      }
+      near |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(sum, _mm_load_ps(p.worst + 4 * v)))) << (4 * v);
+    }
+    return near;
+  }
+
+  // Number of lanes in an 8-lane mask (no popcnt instruction in the x86-64 baseline).
+  static int lanes(unsigned m) {
+    m = m - ((m >> 1) & 0x55u);
+    m = (m & 0x33u) + ((m >> 2) & 0x33u);
+    return static_cast<int>((m + (m >> 4)) & 0x0fu);
+  }
+
+  // All-ones in the lanes of the 4 bits of m.
+  static __m128i lane_mask(unsigned m) {
+    return _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(m)), _mm_setr_epi32(1, 2, 4, 8)),
+                           _mm_setr_epi32(1, 2, 4, 8));
+  }
+
+  // Starts the packet at the root with each lane's distance to the bounding box (as search does).
+  template <class Result>
+  void search_packet(Packet<Result>& p, int count) const {
+    if (empty || count == 0) return;
+    alignas(16) float mind[Packet<Result>::kLanes] = {};
+    for (int l = 0; l < count; ++l)
+      for (int d = 0; d < 3; ++d) {
+        const float qd = p.q[d][l];
+        const float o = qd < lo[d] ? qd - lo[d] : qd > hi[d] ? qd - hi[d] : 0.f;
+        p.off[d][l] = o * o;
+        mind[l] += p.off[d][l];
+      }
+    const __m128 m[2] = {_mm_load_ps(mind), _mm_load_ps(mind + 4)};
+    walk_packet(p, 0, m, (1u << count) - 1);
+  }
+#endif
+
+  // Offers the points of slots [begin, end) closer than the current k-th: distances of up to 64 points in
+  // SIMD, 8 at a time, one bit mask of those below the bound at entry, then only those (offer: a no-op for one
+  // the shrinking bound has passed). One branch per 64 points instead of one per 8: those mispredicted.
+  template <class Result>
+  void scan(const float* q, int begin, int end, Result& result) const {
+#if defined(__SSE2__)
+    const __m128 qx = _mm_set1_ps(q[0]), qy = _mm_set1_ps(q[1]), qz = _mm_set1_ps(q[2]);
+    const float *px = x, *py = y, *pz = z;
+    auto dist = [&](int j) {  // (dx^2 + dy^2) + dz^2, the order of the scalar formula
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(px + j), qx);
+      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(py + j), qy);
+      const __m128 dz = _mm_sub_ps(_mm_loadu_ps(pz + j), qz);
+      return _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+    };
+    constexpr int kChunk = 64;
+    alignas(16) float d[kChunk];
+    for (int c0 = begin; c0 < end; c0 += kChunk) {
+      const int n = (end - c0 < kChunk ? end - c0 : kChunk);
+      const __m128 bound = _mm_set1_ps(result.worstDist());
+      uint64_t mask = 0;
+      for (int j = 0; j < n; j += kBlock) {
+        const __m128 lo = dist(c0 + j), hi = dist(c0 + j + 4);
+        _mm_store_ps(d + j, lo);
+        _mm_store_ps(d + j + 4, hi);
+        const unsigned m = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(lo, bound)) |
+                                                 (_mm_movemask_ps(_mm_cmplt_ps(hi, bound)) << 4));
+        mask |= uint64_t{m} << j;
+      }
+      if (n < kChunk) mask &= (uint64_t{1} << n) - 1;  // the next leaf's points follow
+      for (; mask != 0; mask &= mask - 1) {
+        const int u = __builtin_ctzll(mask);
+        result.offer(d[u], c0 + u);
+      }
+    }
+#else
+    for (int j = begin; j < end; ++j) {
+      const float dx = x[j] - q[0], dy = y[j] - q[1], dz = z[j] - q[2];
+      result.offer(dx * dx + dy * dy + dz * dz, j);
+    }
+#endif
+  }
+};
+
+// The k best of a search from `bound` into ids/d2 (as slots): SimdKnn where it applies, else BoundedKnn.
+template <class Search>
+void k_best(int k, int* ids, float* d2, float bound, Search&& search) {
+#if defined(__SSE2__)
+  if (k <= SimdKnn::kMax) {
+    SimdKnn result(k, bound);
+    search(result);
+    result.copy_to(ids, d2);
+    return;
+  }
+#endif
+  BoundedKnn result(k, ids, d2, bound);
+  search(result);
+}
+
+#if defined(__SSE2__)
+// knn_packet's search with result type R; answers as slots (the caller maps them to ids).
+template <class R>
+void packet_with(const TreeView& tree, int count, const float* const* queries, int k, int* const* slots,
+                 float* const* dists2, const float* max_dist2, float* const* xyz) {
+  const Walker w(tree);
+  Walker::Packet<R> p;
+  R results[Walker::Packet<R>::kLanes];
+  for (int l = 0; l < Walker::Packet<R>::kLanes; ++l) {
+    const int src = l < count ? l : 0;  // idle lanes: a copy of lane 0, never active
+    for (int d = 0; d < 3; ++d) p.q[d][l] = queries[src][d];
+    p.query[l] = queries[src];
+    results[l].reset(k, l < count ? max_dist2[l] : 0.f);
+    p.result[l] = &results[l];
+    p.worst[l] = results[l].worstDist();
+  }
+  w.search_packet(p, count);
+  for (int l = 0; l < count; ++l) {
+    p.result[l]->copy_to(slots[l], dists2[l]);
+    if (xyz != nullptr)  // from the slots just scanned, still in cache
+      for (int j = 0; j < k; ++j) {
+        const int s = slots[l][j];
+        const int at = s < 0 ? 0 : s;
+        xyz[l][j] = s < 0 ? kInf : w.x[at];
+        xyz[l][k + j] = s < 0 ? kInf : w.y[at];
+        xyz[l][2 * k + j] = s < 0 ? kInf : w.z[at];
+      }
+  }
+}
+
+bool knn_packet(const TreeView& tree, int count, const float* const* queries, int k, int* const* slots,
+                float* const* dists2, const float* max_dist2, float* const* xyz) {
+  if (k <= 0 || k > SimdKnn::kMax || tree.node_count == 0) return false;
+#if defined(__AVX2__)
+  if (k > 4) {  // one SSE vector holds k <= 4: nothing to gain below
+    packet_with<SimdKnn8>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+    return true;
+  }
+#endif
+  packet_with<SimdKnn>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+  return true;
+}
+#else
+bool knn_packet(const TreeView&, int, const float* const*, int, int* const*, float* const*, const float*,
+                float* const*) {
+  return false;
+}
+#endif
+
+}  // namespace robicp::detail::ROBICP_ISA
