@@ -152,6 +152,62 @@ class SimdKnn8 : public SortedLanes<SimdKnn8> {
 };
 #endif
 
+#if defined(__SSE2__)
+// 8 float lanes of a packet: one AVX register in the AVX2 copy, two SSE registers in the baseline. Lane-wise
+// IEEE operations, so both copies compute the same bits. Masks are 8-bit lane sets (bit l: lane l).
+#if defined(__AVX2__)
+struct F8 {
+  __m256 v;
+  static F8 load(const float* p) { return {_mm256_load_ps(p)}; }  // 32-byte aligned
+  static F8 all(float x) { return {_mm256_set1_ps(x)}; }
+  void store(float* p) const { _mm256_store_ps(p, v); }
+  F8 operator+(const F8& o) const { return {_mm256_add_ps(v, o.v)}; }
+  F8 operator-(const F8& o) const { return {_mm256_sub_ps(v, o.v)}; }
+  F8 operator*(const F8& o) const { return {_mm256_mul_ps(v, o.v)}; }
+};
+inline F8 max(const F8& a, const F8& b) { return {_mm256_max_ps(a.v, b.v)}; }
+inline unsigned less(const F8& a, const F8& b) {
+  return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)));
+}
+inline unsigned less_equal(const F8& a, const F8& b) {
+  return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)));
+}
+// Lanes in m from a, the others from b.
+inline F8 select(unsigned m, const F8& a, const F8& b) {
+  const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  const __m256i in = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(static_cast<int>(m)), bit), bit);
+  return {_mm256_blendv_ps(b.v, a.v, _mm256_castsi256_ps(in))};
+}
+#else
+struct F8 {
+  __m128 lo, hi;
+  static F8 load(const float* p) { return {_mm_load_ps(p), _mm_load_ps(p + 4)}; }  // 16-byte aligned
+  static F8 all(float x) { return {_mm_set1_ps(x), _mm_set1_ps(x)}; }
+  void store(float* p) const { _mm_store_ps(p, lo), _mm_store_ps(p + 4, hi); }
+  F8 operator+(const F8& o) const { return {_mm_add_ps(lo, o.lo), _mm_add_ps(hi, o.hi)}; }
+  F8 operator-(const F8& o) const { return {_mm_sub_ps(lo, o.lo), _mm_sub_ps(hi, o.hi)}; }
+  F8 operator*(const F8& o) const { return {_mm_mul_ps(lo, o.lo), _mm_mul_ps(hi, o.hi)}; }
+};
+inline F8 max(const F8& a, const F8& b) { return {_mm_max_ps(a.lo, b.lo), _mm_max_ps(a.hi, b.hi)}; }
+inline unsigned bits(__m128 lo, __m128 hi) {
+  return static_cast<unsigned>(_mm_movemask_ps(lo) | (_mm_movemask_ps(hi) << 4));
+}
+inline unsigned less(const F8& a, const F8& b) { return bits(_mm_cmplt_ps(a.lo, b.lo), _mm_cmplt_ps(a.hi, b.hi)); }
+inline unsigned less_equal(const F8& a, const F8& b) {
+  return bits(_mm_cmple_ps(a.lo, b.lo), _mm_cmple_ps(a.hi, b.hi));
+}
+// Lanes in m from a, the others from b.
+inline F8 select(unsigned m, const F8& a, const F8& b) {
+  auto pick = [](unsigned m4, __m128 x, __m128 y) {
+    const __m128i bit = _mm_setr_epi32(1, 2, 4, 8);
+    const __m128 in = _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(m4)), bit), bit));
+    return _mm_or_ps(_mm_and_ps(in, x), _mm_andnot_ps(in, y));
+  };
+  return {pick(m & 15u, a.lo, b.lo), pick((m >> 4) & 15u, a.hi, b.hi)};
+}
+#endif
+#endif
+
 // A search over the flat tree (member functions so the walk reads as one piece).
 struct Walker {
   using Node = TreeView::Node;
@@ -195,14 +251,14 @@ struct Walker {
   }
 
 #if defined(__SSE2__)
-  // Up to 8 queries walking together, in two SSE vectors of 4 lanes: per lane its coordinates, its
-  // incremental distance to the current cell (per-dimension offsets as in walk), its bound and its result.
+  // Up to 8 queries walking together, one F8 per quantity: per lane its coordinates, its incremental
+  // distance to the current cell (per-dimension offsets as in walk), its bound and its result.
   template <class Result>
   struct Packet {
     static constexpr int kLanes = 8;
-    alignas(16) float q[3][kLanes];
-    alignas(16) float off[3][kLanes];
-    alignas(16) float worst[kLanes];
+    alignas(32) float q[3][kLanes];
+    alignas(32) float off[3][kLanes];
+    alignas(32) float worst[kLanes];
     Result* result[kLanes];
     const float* query[kLanes];
   };
@@ -211,7 +267,7 @@ struct Walker {
   // Each lane prunes on its own bound exactly as walk does; the two children go in the order most lanes
   // prefer (a lane whose near child comes second only sees a looser bound there, never a wrong answer).
   template <class Result>
-  void walk_packet(Packet<Result>& p, int at, const __m128 (&mind)[2], unsigned active) const {
+  void walk_packet(Packet<Result>& p, int at, const F8& mind, unsigned active) const {
     const Node& n = nodes[at];
     if (n.a < 0) {
       active &= near_box(p, n);
@@ -223,14 +279,9 @@ struct Walker {
       return;
     }
     const int dim = n.a;
-    __m128 d1[2], d2[2];
-    unsigned left_near = 0;
-    for (int v = 0; v < 2; ++v) {
-      const __m128 qd = _mm_load_ps(p.q[dim] + 4 * v);
-      d1[v] = _mm_sub_ps(qd, _mm_set1_ps(n.lo));
-      d2[v] = _mm_sub_ps(qd, _mm_set1_ps(n.hi));
-      left_near |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(_mm_add_ps(d1[v], d2[v]), _mm_setzero_ps()))) << (4 * v);
-    }
+    const F8 qd = F8::load(p.q[dim]);
+    const F8 d1 = qd - F8::all(n.lo), d2 = qd - F8::all(n.hi);
+    const unsigned left_near = less(d1 + d2, F8::all(0.f));
     const bool left_first = 2 * lanes(left_near & active) >= lanes(active);
     visit_child(p, n, at, dim, mind, active, left_near, d1, d2, left_first);
     visit_child(p, n, at, dim, mind, active, left_near, d1, d2, !left_first);
@@ -239,22 +290,17 @@ struct Walker {
   // The left (at + 1) or right (n.b) child of node n for the lanes still within their bound of its cell: lanes
   // on its side keep their offset along dim, the others take the distance to the split (walk's `cut`).
   template <class Result>
-  void visit_child(Packet<Result>& p, const Node& n, int at, int dim, const __m128 (&mind)[2], unsigned active,
-                   unsigned left_near, const __m128 (&d1)[2], const __m128 (&d2)[2], bool left) const {
+  void visit_child(Packet<Result>& p, const Node& n, int at, int dim, const F8& mind, unsigned active,
+                   unsigned left_near, const F8& d1, const F8& d2, bool left) const {
     const unsigned near = left ? left_near : ~left_near;
-    __m128 child_mind[2], old[2];
-    unsigned reach = 0;
-    for (int v = 0; v < 2; ++v) {
-      old[v] = _mm_load_ps(p.off[dim] + 4 * v);
-      const __m128 cut = left ? _mm_mul_ps(d1[v], d1[v]) : _mm_mul_ps(d2[v], d2[v]);
-      const __m128 keep = _mm_castsi128_ps(lane_mask((near >> (4 * v)) & 15u));
-      const __m128 off = _mm_or_ps(_mm_and_ps(keep, old[v]), _mm_andnot_ps(keep, cut));
-      child_mind[v] = _mm_add_ps(mind[v], _mm_sub_ps(off, old[v]));  // walk's mind + (cut - old); + 0 if kept
-      _mm_store_ps(p.off[dim] + 4 * v, off);
-      reach |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(child_mind[v], _mm_load_ps(p.worst + 4 * v)))) << (4 * v);
-    }
+    const F8 old = F8::load(p.off[dim]);
+    const F8 cut = left ? d1 * d1 : d2 * d2;
+    const F8 off = select(near, old, cut);
+    const F8 child_mind = mind + (off - old);  // walk's mind + (cut - old); + 0 if kept
+    off.store(p.off[dim]);
+    const unsigned reach = less_equal(child_mind, F8::load(p.worst));
     if ((active & reach) != 0) walk_packet(p, left ? at + 1 : n.b, child_mind, active & reach);
-    for (int v = 0; v < 2; ++v) _mm_store_ps(p.off[dim] + 4 * v, old[v]);
+    old.store(p.off[dim]);
   }
 
   // Leaf's points' box: lo x, y, z, hi x, y, z.
@@ -270,18 +316,13 @@ struct Walker {
   template <class Result>
   unsigned near_box(const Packet<Result>& p, const Node& n) const {
     const float* b = box_of(n);
-    unsigned near = 0;
-    for (int v = 0; v < 2; ++v) {
-      __m128 sum = _mm_setzero_ps();
-      for (int d = 0; d < 3; ++d) {
-        const __m128 qd = _mm_load_ps(p.q[d] + 4 * v);
-        const __m128 g = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_set1_ps(b[d]), qd), _mm_sub_ps(qd, _mm_set1_ps(b[3 + d]))),
-                                    _mm_setzero_ps());
-        sum = d == 0 ? _mm_mul_ps(g, g) : _mm_add_ps(sum, _mm_mul_ps(g, g));
-      }
-      near |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(sum, _mm_load_ps(p.worst + 4 * v)))) << (4 * v);
+    F8 sum = F8::all(0.f);
+    for (int d = 0; d < 3; ++d) {
+      const F8 qd = F8::load(p.q[d]);
+      const F8 g = max(max(F8::all(b[d]) - qd, qd - F8::all(b[3 + d])), F8::all(0.f));
+      sum = d == 0 ? g * g : sum + g * g;
     }
-    return near;
+    return less(sum, F8::load(p.worst));
   }
 
   // Number of lanes in an 8-lane mask (no popcnt instruction in the x86-64 baseline).
@@ -291,17 +332,11 @@ struct Walker {
     return static_cast<int>((m + (m >> 4)) & 0x0fu);
   }
 
-  // All-ones in the lanes of the 4 bits of m.
-  static __m128i lane_mask(unsigned m) {
-    return _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(static_cast<int>(m)), _mm_setr_epi32(1, 2, 4, 8)),
-                           _mm_setr_epi32(1, 2, 4, 8));
-  }
-
   // Starts the packet at the root with each lane's distance to the bounding box (as search does).
   template <class Result>
   void search_packet(Packet<Result>& p, int count) const {
     if (empty || count == 0) return;
-    alignas(16) float mind[Packet<Result>::kLanes] = {};
+    alignas(32) float mind[Packet<Result>::kLanes] = {};
     for (int l = 0; l < count; ++l)
       for (int d = 0; d < 3; ++d) {
         const float qd = p.q[d][l];
@@ -309,8 +344,7 @@ struct Walker {
         p.off[d][l] = o * o;
         mind[l] += p.off[d][l];
       }
-    const __m128 m[2] = {_mm_load_ps(mind), _mm_load_ps(mind + 4)};
-    walk_packet(p, 0, m, (1u << count) - 1);
+    walk_packet(p, 0, F8::load(mind), (1u << count) - 1);
   }
 #endif
 
