@@ -32,7 +32,10 @@ std::atomic<bool> g_avx2_allowed{true};
 bool packet_search(const TreeView& tree, int count, const float* const* queries, int k, int* const* slots,
                    float* const* dists2, const float* max_dist2, float* const* xyz) {
 #if defined(ROBICP_KDTREE_AVX2)
-  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  static const bool has_avx2 = [] {
+    __builtin_cpu_init();  // in case the first search runs in a static initializer
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
   if (has_avx2 && g_avx2_allowed.load(std::memory_order_relaxed))
     return detail::avx2::knn_packet(tree, count, queries, k, slots, dists2, max_dist2, xyz);
 #endif
