@@ -209,20 +209,12 @@ inline F8 select(unsigned m, const F8& a, const F8& b) {
 #endif
 
 // A search over the flat tree (member functions so the walk reads as one piece).
-struct Walker {
-  using Node = TreeView::Node;
-  const Node* nodes;
-  const float *x, *y, *z;  // coordinates by slot
-  const float* leaf_box;
-  const float *lo, *hi;    // bounding box
-  bool empty;
-
-  explicit Walker(const TreeView& t)
-      : nodes(t.nodes), x(t.x), y(t.y), z(t.z), leaf_box(t.leaf_box), lo(t.lo), hi(t.hi), empty(t.node_count == 0) {}
+struct Walker : TreeView {
+  explicit Walker(const TreeView& t) : TreeView(t) {}
 
   template <class Result>
   void search(const float* q, Result& result) const {
-    if (empty) return;
+    if (node_count == 0) return;
     float off[3], mind = 0;
     for (int d = 0; d < 3; ++d) {
       const float o = q[d] < lo[d] ? q[d] - lo[d] : q[d] > hi[d] ? q[d] - hi[d] : 0.f;
@@ -335,7 +327,7 @@ struct Walker {
   // Starts the packet at the root with each lane's distance to the bounding box (as search does).
   template <class Result>
   void search_packet(Packet<Result>& p, int count) const {
-    if (empty || count == 0) return;
+    if (node_count == 0 || count == 0) return;
     alignas(32) float mind[Packet<Result>::kLanes] = {};
     for (int l = 0; l < count; ++l)
       for (int d = 0; d < 3; ++d) {
