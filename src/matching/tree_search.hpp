@@ -112,6 +112,37 @@ class SimdKnn : public SortedLanes<SimdKnn> {
     }
   }
 };
+
+// SimdKnn for k <= 4, its one vector's update written out: no loop, no left neighbour from a vector before,
+// SSE4.1's blends where this copy has them. Same lanes as SimdKnn, so the same answers.
+class SimdKnn4 : public SortedLanes<SimdKnn4> {
+ public:
+  void reset(int k, float bound) {
+    k_ = k;
+    vecs_ = 1;
+    _mm_store_ps(d2_, _mm_set1_ps(bound));
+    _mm_store_si128(reinterpret_cast<__m128i*>(ids_), _mm_set1_epi32(-1));
+  }
+  void addPoint(float dist, int id) {
+    const __m128 d = _mm_set1_ps(dist);
+    const __m128i nid = _mm_set1_epi32(id);
+    const __m128i own_d = _mm_load_si128(reinterpret_cast<const __m128i*>(d2_));
+    const __m128i own_id = _mm_load_si128(reinterpret_cast<const __m128i*>(ids_));
+    const __m128 own = _mm_castsi128_ps(own_d);
+    const __m128 left = _mm_castsi128_ps(_mm_slli_si128(own_d, 4));  // lane 0's left: +0 <= any distance
+    const __m128i left_id = _mm_slli_si128(own_id, 4);
+    const __m128i moves = _mm_castps_si128(_mm_cmpgt_ps(own, d));
+    const __m128i shifted = _mm_castps_si128(_mm_cmpgt_ps(left, d));
+    _mm_store_ps(d2_, _mm_min_ps(own, _mm_max_ps(left, d)));
+#if defined(__SSE4_1__)
+    const __m128i ids = _mm_blendv_epi8(own_id, _mm_blendv_epi8(nid, left_id, shifted), moves);
+#else
+    const __m128i moved_id = _mm_or_si128(_mm_and_si128(shifted, left_id), _mm_andnot_si128(shifted, nid));
+    const __m128i ids = _mm_or_si128(_mm_and_si128(moves, moved_id), _mm_andnot_si128(moves, own_id));
+#endif
+    _mm_store_si128(reinterpret_cast<__m128i*>(ids_), ids);
+  }
+};
 #endif
 
 #if defined(__AVX2__)
@@ -159,6 +190,7 @@ class SimdKnn8 : public SortedLanes<SimdKnn8> {
 struct F8 {
   __m256 v;
   static F8 load(const float* p) { return {_mm256_load_ps(p)}; }  // 32-byte aligned
+  static F8 loadu(const float* p) { return {_mm256_loadu_ps(p)}; }
   static F8 all(float x) { return {_mm256_set1_ps(x)}; }
   void store(float* p) const { _mm256_store_ps(p, v); }
   F8 operator+(const F8& o) const { return {_mm256_add_ps(v, o.v)}; }
@@ -182,6 +214,7 @@ inline F8 select(unsigned m, const F8& a, const F8& b) {
 struct F8 {
   __m128 lo, hi;
   static F8 load(const float* p) { return {_mm_load_ps(p), _mm_load_ps(p + 4)}; }  // 16-byte aligned
+  static F8 loadu(const float* p) { return {_mm_loadu_ps(p), _mm_loadu_ps(p + 4)}; }
   static F8 all(float x) { return {_mm_set1_ps(x), _mm_set1_ps(x)}; }
   void store(float* p) const { _mm_store_ps(p, lo), _mm_store_ps(p + 4, hi); }
   F8 operator+(const F8& o) const { return {_mm_add_ps(lo, o.lo), _mm_add_ps(hi, o.hi)}; }
@@ -346,28 +379,22 @@ struct Walker : TreeView {
   template <class Result>
   void scan(const float* q, int begin, int end, Result& result) const {
 #if defined(__SSE2__)
-    const __m128 qx = _mm_set1_ps(q[0]), qy = _mm_set1_ps(q[1]), qz = _mm_set1_ps(q[2]);
-    const float *px = x, *py = y, *pz = z;
-    auto dist = [&](int j) {  // (dx^2 + dy^2) + dz^2, the order of the scalar formula
-      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(px + j), qx);
-      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(py + j), qy);
-      const __m128 dz = _mm_sub_ps(_mm_loadu_ps(pz + j), qz);
-      return _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+    const F8 qx = F8::all(q[0]), qy = F8::all(q[1]), qz = F8::all(q[2]);
+    // Distances of the 8 points from slot j into out, (dx^2 + dy^2) + dz^2 as the scalar formula; the lanes below
+    // bound as bits.
+    auto block = [&](int j, float bound, float* out) {
+      const F8 dx = F8::loadu(x + j) - qx, dy = F8::loadu(y + j) - qy, dz = F8::loadu(z + j) - qz;
+      const F8 d = dx * dx + dy * dy + dz * dz;
+      d.store(out);
+      return less(d, F8::all(bound));
     };
     constexpr int kChunk = 64;
-    alignas(16) float d[kChunk];
+    alignas(32) float d[kChunk];
     for (int c0 = begin; c0 < end; c0 += kChunk) {
       const int n = (end - c0 < kChunk ? end - c0 : kChunk);
-      const __m128 bound = _mm_set1_ps(result.worstDist());
+      const float bound = result.worstDist();
       uint64_t mask = 0;
-      for (int j = 0; j < n; j += kBlock) {
-        const __m128 lo = dist(c0 + j), hi = dist(c0 + j + 4);
-        _mm_store_ps(d + j, lo);
-        _mm_store_ps(d + j + 4, hi);
-        const unsigned m = static_cast<unsigned>(_mm_movemask_ps(_mm_cmplt_ps(lo, bound)) |
-                                                 (_mm_movemask_ps(_mm_cmplt_ps(hi, bound)) << 4));
-        mask |= uint64_t{m} << j;
-      }
+      for (int j = 0; j < n; j += kBlock) mask |= uint64_t{block(c0 + j, bound, d + j)} << j;
       if (n < kChunk) mask &= (uint64_t{1} << n) - 1;  // the next leaf's points follow
       for (; mask != 0; mask &= mask - 1) {
         const int u = __builtin_ctzll(mask);
@@ -387,6 +414,13 @@ struct Walker : TreeView {
 template <class Search>
 void k_best(int k, int* ids, float* d2, float bound, Search&& search) {
 #if defined(__SSE2__)
+  if (k <= 4) {
+    SimdKnn4 result;
+    result.reset(k, bound);
+    search(result);
+    result.copy_to(ids, d2);
+    return;
+  }
   if (k <= SimdKnn::kMax) {
     SimdKnn result(k, bound);
     search(result);
@@ -437,7 +471,10 @@ bool knn_packet(const TreeView& tree, int count, const float* const* queries, in
     return true;
   }
 #endif
-  packet_with<SimdKnn>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+  if (k <= 4)
+    packet_with<SimdKnn4>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+  else
+    packet_with<SimdKnn>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
   return true;
 }
 #else
