@@ -1,4 +1,4 @@
-// Speed of single stages: the point-to-plane solve and kNN queries.
+// Speed of single stages: the point-to-plane solve, kNN queries and the all-kNN of SurfaceNormal.
 // Run: build/bench/bench_stages
 #include <benchmark/benchmark.h>
 
@@ -55,6 +55,17 @@ void BM_KnnQuery(benchmark::State& state) {
   state.counters["ns_per_query"] = benchmark::Counter(1e-9 * static_cast<double>(q.cols()),
                                                       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+// SurfaceNormal's search: the k nearest of every point of the indoor scan 0 among its own points (leaf 64).
+void BM_KnnAll(benchmark::State& state) {
+  static const PointCloud cloud = read_cloud(std::string(ROBICP_DATA_DIR) + "/libpointmatcher/indoor-cloud_0.vtk");
+  const KdTree tree(cloud.points, 64);
+  const int k = static_cast<int>(state.range(0));
+  std::vector<int> ids(static_cast<size_t>(k * cloud.size()));
+  std::vector<float> d2(ids.size());
+  for (auto _ : state) tree.knn_all(k, ids.data(), d2.data(), std::numeric_limits<float>::infinity());
+  state.counters["ns_per_query"] = benchmark::Counter(1e-9 * static_cast<double>(cloud.size()),
+                                                      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
 // The MAD scale of 57 000 errors (two medians, radix selection) against the same two medians by
 // std::nth_element, the previous implementation: the ratio of the two is the gain per ICP iteration.
 Eigen::ArrayXf errors(Index n) {
@@ -87,4 +98,5 @@ BENCHMARK(BM_MadScaleRadix)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MadScaleNthElement)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PointToPlaneSolve)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KnnQuery)->Args({1, 0})->Args({3, 0})->Args({4, 0})->Args({4, 30})->Args({4, 100})->Args({20, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KnnAll)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -148,14 +148,17 @@ class SimdKnn4 : public SortedLanes<SimdKnn4> {
 #if defined(__AVX2__)
 // SimdKnn with 8 lanes (AVX2): the shift right by one lane is a lane rotation whose lane 0 takes the previous
 // vector's lane 7. Same order and answers as SimdKnn; k = 20 takes 3 vectors instead of 5 (all-kNN -9 %).
-class SimdKnn8 : public SortedLanes<SimdKnn8> {
+template <int V>  // vectors: k in (8 (V - 1), 8 V], a constant so the update below unrolls
+class SimdKnn8 : public SortedLanes<SimdKnn8<V>> {
+  using Base = SortedLanes<SimdKnn8<V>>;
+
  public:
   void reset(int k, float bound) {
-    k_ = k;
-    vecs_ = (k + 7) / 8;
-    for (int v = 0; v < vecs_; ++v) {
-      _mm256_store_ps(d2_ + 8 * v, _mm256_set1_ps(bound));
-      _mm256_store_si256(reinterpret_cast<__m256i*>(ids_) + v, _mm256_set1_epi32(-1));
+    Base::k_ = k;
+    Base::vecs_ = V;
+    for (int v = 0; v < V; ++v) {
+      _mm256_store_ps(Base::d2_ + 8 * v, _mm256_set1_ps(bound));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(Base::ids_) + v, _mm256_set1_epi32(-1));
     }
   }
   void addPoint(float dist, int id) {
@@ -164,9 +167,10 @@ class SimdKnn8 : public SortedLanes<SimdKnn8> {
     const __m256i rotate = _mm256_setr_epi32(7, 0, 1, 2, 3, 4, 5, 6);
     __m256 prev = _mm256_setzero_ps();  // lane 0's left: 0 <= any distance
     __m256i prev_id = _mm256_setzero_si256();
-    auto* ids = reinterpret_cast<__m256i*>(ids_);
-    for (int v = 0; v < vecs_; ++v) {
-      const __m256 own = _mm256_load_ps(d2_ + 8 * v);
+    float* d2 = Base::d2_;
+    auto* ids = reinterpret_cast<__m256i*>(Base::ids_);
+    for (int v = 0; v < V; ++v) {
+      const __m256 own = _mm256_load_ps(d2 + 8 * v);
       const __m256i own_id = _mm256_load_si256(ids + v);
       const __m256 own_rot = _mm256_permutevar8x32_ps(own, rotate);
       const __m256i own_rot_id = _mm256_permutevar8x32_epi32(own_id, rotate);
@@ -174,7 +178,7 @@ class SimdKnn8 : public SortedLanes<SimdKnn8> {
       const __m256i left_id = _mm256_blend_epi32(own_rot_id, prev_id, 0x01);
       const __m256i moves = _mm256_castps_si256(_mm256_cmp_ps(own, d, _CMP_GT_OQ));     // at or after the new one
       const __m256i shifted = _mm256_castps_si256(_mm256_cmp_ps(left, d, _CMP_GT_OQ));  // after it
-      _mm256_store_ps(d2_ + 8 * v, _mm256_min_ps(own, _mm256_max_ps(left, d)));
+      _mm256_store_ps(d2 + 8 * v, _mm256_min_ps(own, _mm256_max_ps(left, d)));
       _mm256_store_si256(ids + v, _mm256_blendv_epi8(own_id, _mm256_blendv_epi8(nid, left_id, shifted), moves));
       prev = own_rot;
       prev_id = own_rot_id;
@@ -467,7 +471,11 @@ bool knn_packet(const TreeView& tree, int count, const float* const* queries, in
   if (k <= 0 || k > SimdKnn::kMax || tree.node_count == 0) return false;
 #if defined(__AVX2__)
   if (k > 4) {  // one SSE vector holds k <= 4: nothing to gain below
-    packet_with<SimdKnn8>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+    const int vectors = (k + 7) / 8;
+    if (vectors == 1) packet_with<SimdKnn8<1>>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+    if (vectors == 2) packet_with<SimdKnn8<2>>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+    if (vectors == 3) packet_with<SimdKnn8<3>>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+    if (vectors == 4) packet_with<SimdKnn8<4>>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
     return true;
   }
 #endif
