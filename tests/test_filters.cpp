@@ -1,6 +1,7 @@
 // Stage 1 data filters: each test checks a property the filter promises, with libpointmatcher's semantics.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <ctime>
 #include <cmath>
 #include <fstream>
@@ -203,6 +204,52 @@ TEST(SurfaceNormal, SmoothedNormalsStayUnitAndOnThePlane) {
   o.smooth_normals = true;
   run(SurfaceNormalFilter(o), c);
   for (Index i = 0; i < c.size(); ++i) ASSERT_NEAR(std::abs(c.normals(2, i)), 1.0, 1e-5);
+}
+
+// SurfaceNormal then MaxDensity, fused by apply_filters (normals only for the points kept), gives bit for bit what
+// the two filters give in turn: on a room with a line of collinear points (rank 1: the fast rank test cannot
+// certify them) and a NaN point (no neighbour), for the reference's options and the reading's (densities only).
+TEST(SurfaceNormal, FusedWithMaxDensityEqualsTheTwoFiltersInTurn) {
+  PointCloud room = test::make_room(25000, 7);
+  const Index n0 = room.size();
+  room.points.conservativeResize(3, n0 + 41);
+  for (int i = 0; i < 40; ++i) room.points.col(n0 + i) = Eigen::Vector3f(1 + 0.01f * i, 0.5f + 0.02f * i, 1.5f);
+  room.points.col(n0 + 40).setConstant(kNaN);
+  auto same_bits = [](const Eigen::MatrixXf& a, const Eigen::MatrixXf& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() &&
+           std::memcmp(a.data(), b.data(), sizeof(float) * static_cast<size_t>(a.size())) == 0;
+  };
+  for (const bool normals : {true, false}) {
+    SurfaceNormalOptions o = with_densities(20);
+    o.keep_normals = normals;
+    o.keep_eigen_values = o.keep_eigen_vectors = o.keep_mean_dist = o.keep_matched_ids = normals;
+    PointCloud probe = room;
+    run(SurfaceNormalFilter(o), probe);
+    Eigen::ArrayXf d = probe.descriptor("densities").row(0).transpose().array();
+    std::nth_element(d.data(), d.data() + d.size() / 2, d.data() + d.size());
+    const DataFilterChain chain = {std::make_shared<SurfaceNormalFilter>(o),
+                                   std::make_shared<MaxDensityFilter>(d[d.size() / 2])};  // drops ~ a quarter
+    PointCloud fused = room, in_turn = room;
+    Rng r1(5), r2(5);
+    apply_filters(chain, fused, r1);
+    for (const auto& f : chain) f->apply(in_turn, r2);
+    ASSERT_LT(in_turn.size(), room.size() - 2000);
+    EXPECT_TRUE(same_bits(fused.points, in_turn.points));
+    EXPECT_TRUE(same_bits(fused.normals, in_turn.normals));
+    for (const char* name : {"densities", "eigValues", "eigVectors", "meanDists", "matchedIds"}) {
+      ASSERT_EQ(fused.has(name), in_turn.has(name)) << name;
+      if (fused.has(name)) EXPECT_TRUE(same_bits(fused.descriptor(name), in_turn.descriptor(name))) << name;
+    }
+    EXPECT_EQ(r1.uniform(), r2.uniform());  // the same draws were made
+  }
+  // The shortcut is taken only where it is exact: not before another filter, not with smoothed normals.
+  PointCloud c = room;
+  Rng rng(1);
+  SurfaceNormalOptions smooth = with_densities(20);
+  smooth.smooth_normals = true;
+  EXPECT_TRUE(SurfaceNormalFilter(with_densities(20)).apply_fused(MaxDensityFilter(10), c, rng));
+  EXPECT_FALSE(SurfaceNormalFilter(with_densities(20)).apply_fused(RandomSamplingFilter(0.5), c, rng));
+  EXPECT_FALSE(SurfaceNormalFilter(smooth).apply_fused(MaxDensityFilter(10), c, rng));
 }
 
 // --- MaxDensity ----------------------------------------------------------------------------------------------

@@ -20,7 +20,7 @@ Eigen::Isometry3d rigid(Eigen::Isometry3d T) {
 
 PointCloud for_map(const Pipeline& p, PointCloud scan, std::uint64_t seed) {
   Rng rng(seed);
-  for (const auto& f : p.reference_filters) f->apply(scan, rng);
+  apply_filters(p.reference_filters, scan, rng);
   if (!scan.has_normals())
     throw Error("map: the reference filters give no normals; add SurfaceNormalDataPointsFilter (keepNormals: 1)");
   return scan;

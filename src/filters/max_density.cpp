@@ -13,12 +13,14 @@ void MaxDensityFilter::apply(PointCloud& cloud, Rng& rng) const {
         "MaxDensityDataPointsFilter: the cloud has no 'densities' descriptor; put SurfaceNormalDataPointsFilter "
         "with keepDensities: 1 before it");
   const Eigen::MatrixXf& density = cloud.descriptor("densities");
-  // libpointmatcher: a point denser than the cap survives with probability cap / density. Its saturation
-  // correction only acts when every density is equal (integer division), where it drops the whole cloud: left out.
-  keep_if(cloud, [&](Index i) {
-    const double d = density(0, i);
-    return !(d > max_density_) || rng.uniform() < max_density_ / d;
-  });
+  keep_if(cloud, [&](Index i) { return keeps(density(0, i), rng); });
+}
+
+// libpointmatcher: a point denser than the cap survives with probability cap / density. Its saturation
+// correction only acts when every density is equal (integer division), where it drops the whole cloud: left out.
+bool MaxDensityFilter::keeps(float density, Rng& rng) const {
+  const double d = density;
+  return !(d > max_density_) || rng.uniform() < max_density_ / d;
 }
 
 }  // namespace robicp

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "robicp/filters/max_density.hpp"
 #include "robicp/matching/kdtree.hpp"
 
 namespace robicp {
@@ -24,6 +25,7 @@ struct Pca {
   Eigen::Vector3f values = Eigen::Vector3f::Zero();       // covariance eigenvalues, ascending
   Eigen::Matrix3f vectors = Eigen::Matrix3f::Zero();      // their eigenvectors (columns); zero if degenerate
   float radius = 0;                                       // farthest neighbour from the mean
+  Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();          // covariance (over n), unless only the density was needed
   bool degenerate = false;                                // covariance rank < 2: no surface
 };
 
@@ -42,23 +44,49 @@ void decompose(const Eigen::Matrix3f& cov, Pca& out) {
   out.vectors = solver.eigenvectors().cast<float>();
 }
 
+// What a neighbourhood's analysis needs: the density's inputs only (mean and radius), the density with its rank
+// test (decided without the eigen-decomposition where a bound certifies it), or everything.
+enum class Need { kDensity, kRank, kEigen };
+
+// Rank >= 2 certified from the characteristic polynomial: with 0 <= l0 <= l1 <= l2, c2 = l0 l1 + l0 l2 + l1 l2
+// <= 3 l1 l2 and l2 <= tr, so c2 > 9 eps tr^2 gives l1 > 3 eps l2 (rank_below_two is false); 18 eps leaves a margin
+// far above the rounding of c2 and of the double eigenvalues (~1e-16 tr).
+bool surely_rank_two(const Eigen::Matrix3f& covf) {
+  const Eigen::Matrix3d c = covf.cast<double>();
+  const double tr = c.trace();
+  const double c2 = (c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0)) + (c(0, 0) * c(2, 2) - c(0, 2) * c(2, 0)) +
+                    (c(1, 1) * c(2, 2) - c(1, 2) * c(2, 1));
+  return c2 > 18.0 * std::numeric_limits<float>::epsilon() * tr * tr;
+}
+
 // Mean, covariance (over n) and radius of the n neighbours of point q, taken relative to q so float keeps its
 // precision far from the origin. Two passes: exact centring, no cancellation.
-Pca analyse(const Matrix3Xf& pts, Index q, const int* ids, int n, bool eigen) {
+Pca analyse(const Matrix3Xf& pts, Index q, const int* ids, int n, Need need) {
   Pca out;
+  if (n == 0) {  // only a non-finite point has no neighbour, not even itself
+    out.degenerate = true;
+    return out;
+  }
   const Eigen::Vector3f p = pts.col(q);
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
   for (int j = 0; j < n; ++j) sum += pts.col(ids[j]) - p;
   out.mean_offset = sum / static_cast<float>(n);
-  Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
   float r2 = 0;
+  if (need == Need::kDensity) {  // no covariance
+    for (int j = 0; j < n; ++j) r2 = std::max(r2, (pts.col(ids[j]) - p - out.mean_offset).squaredNorm());
+    out.radius = std::sqrt(r2);
+    return out;
+  }
+  Eigen::Matrix3f& cov = out.cov;
   for (int j = 0; j < n; ++j) {
     const Eigen::Vector3f e = pts.col(ids[j]) - p - out.mean_offset;
     cov.noalias() += e * e.transpose();
     r2 = std::max(r2, e.squaredNorm());
   }
   out.radius = std::sqrt(r2);
-  if (eigen) decompose(cov / static_cast<float>(n), out);
+  cov /= static_cast<float>(n);
+  if (need == Need::kRank && surely_rank_two(cov)) return out;  // not degenerate; eigen left for later
+  decompose(cov, out);
   return out;
 }
 
@@ -91,16 +119,20 @@ struct Outputs {
     if (o.keep_mean_dist) mean_dists.resize(1, n);
   }
 
-  void write(const SurfaceNormalOptions& o, Index i, const Pca& pca, int n) {
-    if (o.keep_normals) normals.col(i) = pca.vectors.col(0);
+  // What the mean and radius give, with the rank test.
+  void write_density(const SurfaceNormalOptions& o, Index i, const Pca& pca, int n) {
     // libpointmatcher: neighbours / volume of the sphere reaching the farthest one from their mean; 0 if degenerate.
     if (o.keep_densities)
       densities(0, i) = pca.degenerate ? 0.f : static_cast<float>(n / (4.0 / 3.0 * M_PI * cube(pca.radius)));
-    if (o.keep_eigen_values) eig_values.col(i) = pca.values;
-    if (o.keep_eigen_vectors) eig_vectors.col(i) = Eigen::Map<const Eigen::Matrix<float, 9, 1>>(pca.vectors.data());
     // libpointmatcher marks degenerate points with the largest size_t.
     if (o.keep_mean_dist)
       mean_dists(0, i) = pca.degenerate ? static_cast<float>(SIZE_MAX) : pca.mean_offset.norm();
+  }
+  // What the eigen-decomposition gives.
+  void write_eigen(const SurfaceNormalOptions& o, Index i, const Pca& pca) {
+    if (o.keep_normals) normals.col(i) = pca.vectors.col(0);
+    if (o.keep_eigen_values) eig_values.col(i) = pca.values;
+    if (o.keep_eigen_vectors) eig_vectors.col(i) = Eigen::Map<const Eigen::Matrix<float, 9, 1>>(pca.vectors.data());
   }
 };
 
@@ -147,7 +179,18 @@ SurfaceNormalFilter::SurfaceNormalFilter(SurfaceNormalOptions options) : o_(opti
   o_.knn = std::max(1, o_.knn);
 }
 
-void SurfaceNormalFilter::apply(PointCloud& cloud, Rng&) const {
+void SurfaceNormalFilter::apply(PointCloud& cloud, Rng& rng) const { run(cloud, nullptr, rng); }
+
+bool SurfaceNormalFilter::apply_fused(const DataFilter& next, PointCloud& cloud, Rng& rng) const {
+  const auto* thin = dynamic_cast<const MaxDensityFilter*>(&next);
+  if (thin == nullptr || !o_.keep_densities || o_.smooth_normals) return false;  // smoothing reads every normal
+  run(cloud, thin, rng);
+  return true;
+}
+
+// With `thin`, its decisions come from a first pass of densities, in point order as its apply makes them, and
+// only the points it keeps get an eigen-decomposition (it drops 62 % of the indoor reference).
+void SurfaceNormalFilter::run(PointCloud& cloud, const MaxDensityFilter* thin, Rng& rng) const {
   const Index n_pts = cloud.size();
   const int k = o_.knn;
   const bool eigen = o_.keep_normals || o_.keep_eigen_values || o_.keep_eigen_vectors;
@@ -157,16 +200,25 @@ void SurfaceNormalFilter::apply(PointCloud& cloud, Rng&) const {
   float* d2 = scratch<float>(static_cast<size_t>(k * n_pts));
   tree.knn_all(k, ids, d2, max_d2);
   Outputs out(o_, n_pts);
+  const Need first = !eigen ? Need::kDensity : thin != nullptr ? Need::kRank : Need::kEigen;
+  std::vector<Index> kept;
+  if (thin != nullptr) kept.reserve(static_cast<size_t>(n_pts));
+  Eigen::Matrix3f* covs = first == Need::kRank ? scratch<Eigen::Matrix3f>(static_cast<size_t>(n_pts)) : nullptr;
   for (Index i = 0; i < n_pts; ++i) {
     int* nn = ids + i * k;
     const int n = compact(nn, k);
-    Pca pca;
-    if (n > 0)
-      pca = analyse(cloud.points, i, nn, n, eigen);
-    else
-      pca.degenerate = true;  // only a non-finite point has no neighbour, not even itself
-    out.write(o_, i, pca, n);
+    const Pca pca = analyse(cloud.points, i, nn, n, first);
+    out.write_density(o_, i, pca, n);
+    if (first == Need::kEigen) out.write_eigen(o_, i, pca);
+    if (covs != nullptr) covs[i] = pca.cov;
+    if (thin != nullptr && thin->keeps(out.densities(0, i), rng)) kept.push_back(i);
   }
+  if (covs != nullptr)
+    for (const Index i : kept) {  // a point without neighbours has a zero covariance: degenerate, as in analyse
+      Pca pca;
+      decompose(covs[i], pca);
+      out.write_eigen(o_, i, pca);
+    }
   if (o_.keep_normals) cloud.normals = o_.smooth_normals ? smooth(out.normals, ids, k) : std::move(out.normals);
   if (o_.keep_densities) cloud.set_descriptor("densities", std::move(out.densities));
   if (o_.keep_eigen_values) cloud.set_descriptor("eigValues", std::move(out.eig_values));
@@ -174,6 +226,7 @@ void SurfaceNormalFilter::apply(PointCloud& cloud, Rng&) const {
   if (o_.keep_mean_dist) cloud.set_descriptor("meanDists", std::move(out.mean_dists));
   if (o_.keep_matched_ids)
     cloud.set_descriptor("matchedIds", Eigen::Map<const Eigen::MatrixXi>(ids, k, n_pts).cast<float>());
+  if (thin != nullptr && static_cast<Index>(kept.size()) != n_pts) cloud.select(kept);
 }
 
 }  // namespace robicp

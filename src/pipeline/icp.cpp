@@ -25,18 +25,9 @@ Eigen::Vector3d finite_centroid(const Matrix3Xf& points) {
   return n > 0 ? Eigen::Vector3d(sum / static_cast<double>(n)) : Eigen::Vector3d::Zero();
 }
 
-const char* const kSubsample =
-    ": subsample the cloud first (RandomSamplingDataPointsFilter or VoxelGridDataPointsFilter at the start of its"
-    " filter list) or give robicp more memory";
-
-// Each filter checks that its working memory is available for the cloud as it is when its turn comes.
-void run_filters(const std::vector<std::shared_ptr<const DataFilter>>& filters, PointCloud& cloud,
-                 std::uint64_t seed) {
+void run_filters(const DataFilterChain& filters, PointCloud& cloud, std::uint64_t seed) {
   Rng rng(seed);
-  for (const auto& f : filters) {
-    require_memory(f->working_bytes(cloud.size()), f->name() + " on " + std::to_string(cloud.size()) + " points", kSubsample);
-    f->apply(cloud, rng);
-  }
+  apply_filters(filters, cloud, rng);
 }
 
 // Buffers of one registration, sized once so the loop does not allocate.
@@ -127,7 +118,7 @@ std::shared_ptr<const Reference> Icp::index_reference(PointCloud cloud) const {
     throw Error(pipeline_.minimizer->name() +
                 " needs reference normals: add SurfaceNormalDataPointsFilter to referenceDataPointsFilters");
   // The centred copy and the kd-tree (sorted copy, ids both ways, nodes).
-  require_memory(64 * static_cast<std::uint64_t>(cloud.size()), "the kd-tree of a reference of " + std::to_string(cloud.size()) + " points", kSubsample);
+  require_memory(64 * static_cast<std::uint64_t>(cloud.size()), "the kd-tree of a reference of " + std::to_string(cloud.size()) + " points", kSubsampleAdvice);
   auto ref = std::make_shared<Reference>();
   ref->origin = finite_centroid(cloud.points);
   // Subtracted in double: a float origin far from zero would be off by up to its ulp (6 cm at 1e6 m).
@@ -175,7 +166,7 @@ std::shared_ptr<StartMatches> Icp::make_start(const PointCloud& reading, const R
   const int k = pipeline_.matcher.knn;
   // Per reading point: centred and moved copies, tracked neighbours, k pairs with ids, errors and weights.
   require_memory((64 + 48 * static_cast<std::uint64_t>(k)) * static_cast<std::uint64_t>(reading.size()),
-                 "registering a reading of " + std::to_string(reading.size()) + " points", kSubsample);
+                 "registering a reading of " + std::to_string(reading.size()) + " points", kSubsampleAdvice);
   auto s = std::make_shared<StartMatches>(*ref.tree, k, pipeline_.matcher.max_dist);
   s->reference = &ref;
   s->reading_points = reading.size();

@@ -77,6 +77,10 @@ std::string format_bytes(std::uint64_t bytes) {
   return buf;
 }
 
+const char* const kSubsampleAdvice =
+    ": subsample the cloud first (RandomSamplingDataPointsFilter or VoxelGridDataPointsFilter at the start of its"
+    " filter list) or give robicp more memory";
+
 void require_memory(std::uint64_t bytes, const std::string& what, const std::string& advice) {
   const std::uint64_t avail = available_memory();
   if (bytes <= avail) return;

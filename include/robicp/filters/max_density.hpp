@@ -11,6 +11,9 @@ class MaxDensityFilter : public DataFilter {
   explicit MaxDensityFilter(double max_density = 10);  // points per m^3
   std::string name() const override { return "MaxDensityDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
+  // The decision for one point of this density (as the float descriptor holds it), drawing from rng only when
+  // it is above the cap: apply makes it for every point, in order.
+  bool keeps(float density, Rng& rng) const;
 
  private:
   double max_density_;

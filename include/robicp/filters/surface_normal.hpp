@@ -22,11 +22,15 @@ struct SurfaceNormalOptions {
   bool smooth_normals = false;     // average each normal with its neighbours' (sign-aligned)
 };
 
+class MaxDensityFilter;
+
 class SurfaceNormalFilter : public DataFilter {
  public:
   explicit SurfaceNormalFilter(SurfaceNormalOptions options = {});
   std::string name() const override { return "SurfaceNormalDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
+  // Followed by MaxDensity: normals (eigen-decompositions) only for the points it keeps.
+  bool apply_fused(const DataFilter& next, PointCloud& cloud, Rng& rng) const override;
   // k neighbour ids and distances per point, the kd-tree, the PCA outputs.
   std::uint64_t working_bytes(Index points) const override {
     return (8 * static_cast<std::uint64_t>(o_.knn) + 160) * static_cast<std::uint64_t>(points);
@@ -34,6 +38,7 @@ class SurfaceNormalFilter : public DataFilter {
   const SurfaceNormalOptions& options() const { return o_; }
 
  private:
+  void run(PointCloud& cloud, const MaxDensityFilter* thin, Rng& rng) const;
   SurfaceNormalOptions o_;
 };
 

@@ -24,6 +24,9 @@ std::string format_bytes(std::uint64_t bytes);
 // Throws MemoryError "<what> needs about N of memory, M available<advice>" if `bytes` > available_memory().
 void require_memory(std::uint64_t bytes, const std::string& what, const std::string& advice = "");
 
+// require_memory's advice for a cloud too large for a stage: subsample it first.
+extern const char* const kSubsampleAdvice;
+
 // Keeps the memory this process frees for its own reuse instead of returning it to the kernel (glibc: blocks
 // up to 32 MiB come from the heap, which is trimmed only above 1 GiB free). A registration allocates and frees
 // a few MiB of buffers; given back each time, they returned as page faults, which cost 17 % of a study on
