@@ -184,6 +184,16 @@ class SimdKnn8 : public SortedLanes<SimdKnn8<V>> {
       prev_id = own_rot_id;
     }
   }
+  // SortedLanes::copy_to by vectors: scalar reads of the just-stored vectors stalled (40 % of packet_with at k = 20).
+  void copy_to(int* ids, float* d2) const {
+    const int k = Base::k_;
+    for (int v = 0; v < V; ++v) {
+      const int lanes = k - 8 * v < 8 ? k - 8 * v : 8;
+      const __m256i mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(lanes), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+      _mm256_maskstore_ps(d2 + 8 * v, mask, _mm256_load_ps(Base::d2_ + 8 * v));
+      _mm256_maskstore_epi32(ids + 8 * v, mask, _mm256_load_si256(reinterpret_cast<const __m256i*>(Base::ids_) + v));
+    }
+  }
 };
 #endif
 
