@@ -31,9 +31,9 @@ class SurfaceNormalFilter : public DataFilter {
   void apply(PointCloud& cloud, Rng& rng) const override;
   // Followed by MaxDensity: normals (eigen-decompositions) only for the points it keeps.
   bool apply_fused(const DataFilter& next, PointCloud& cloud, Rng& rng) const override;
-  // k neighbour ids and distances per point, the kd-tree, the PCA outputs.
+  // k neighbour ids and distances per point, the kd-tree, the PCA outputs, the covariances kept when fused.
   std::uint64_t working_bytes(Index points) const override {
-    return (8 * static_cast<std::uint64_t>(o_.knn) + 160) * static_cast<std::uint64_t>(points);
+    return (8 * static_cast<std::uint64_t>(o_.knn) + 196) * static_cast<std::uint64_t>(points);
   }
   const SurfaceNormalOptions& options() const { return o_; }
 
