@@ -2,9 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <ctime>
 #include <cmath>
-#include <fstream>
 #include <numeric>
 #include <set>
 #include <tuple>
@@ -586,49 +584,4 @@ TEST(Registry, PaperChainRuns) {
   EXPECT_EQ(ids_of(c), ids_of(d));  // same seed, same result
   EXPECT_GT(c.size(), 1000);
   EXPECT_LT(c.size(), 0.75 * 25000 + 400);
-}
-
-// --- Speed ---------------------------------------------------------------------------------------------------
-
-// Positions of a legacy ASCII VTK polydata file (the libpointmatcher sample clouds), or an empty cloud.
-PointCloud read_vtk_points(const std::string& path) {
-  std::ifstream in(path);
-  std::string word;
-  PointCloud c;
-  while (in >> word && word != "POINTS") {
-  }
-  Index n = 0;
-  if (!(in >> n >> word)) return c;
-  c.points.resize(3, n);
-  for (Index i = 0; i < n; ++i) in >> c.points(0, i) >> c.points(1, i) >> c.points(2, i);
-  if (!in) c.points.resize(3, 0);
-  return c;
-}
-
-// Thread CPU time, best of 7: other processes sharing the cores inflate wall time.
-double cpu_ns() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e9 * double(ts.tv_sec) + double(ts.tv_nsec);
-}
-
-double ns_per_point(const PointCloud& cloud, const SurfaceNormalOptions& o) {
-  double best = 1e30;
-  for (int rep = 0; rep < 7; ++rep) {
-    PointCloud c = cloud;
-    const double t0 = cpu_ns();
-    run(SurfaceNormalFilter(o), c);
-    best = std::min(best, (cpu_ns() - t0) / double(c.size()));
-  }
-  return best;
-}
-
-TEST(Speed, SurfaceNormalKnn20) {
-  SurfaceNormalOptions o = with_densities(20);
-  PointCloud room = test::make_room(25000, 1);
-  std::printf("SurfaceNormal knn=20 + densities, make_room(25000): %.0f ns/point\n", ns_per_point(room, o));
-  const PointCloud outdoor = read_vtk_points(test::data_path("libpointmatcher/outdoor-cloud.00000.vtk"));
-  if (outdoor.empty()) GTEST_SKIP() << "outdoor-cloud.00000.vtk not found";
-  std::printf("SurfaceNormal knn=20 + densities, outdoor-cloud.00000.vtk (%ld points): %.0f ns/point\n",
-              static_cast<long>(outdoor.size()), ns_per_point(outdoor, o));
 }
