@@ -184,28 +184,37 @@ TEST(TrackedKnn, ExactUnderSmallAndLargeMotions) {
   }
 }
 
-// All-kNN (each point's neighbours within its own cloud, bounded by the previous query's) equals per-point kNN.
-TEST(KdTree, AllKnnMatchesPerPointQueries) {
+// All-kNN (each point's neighbours within its own cloud, bounded by a neighbouring query's answer) equals the
+// brute-force kNN: each k-best list type (k <= 4, 8-lane lists of 2 and 3 vectors, one search per point above
+// 32), the AVX2 copy (where the CPU has it) and the baseline copy.
+TEST(KdTree, AllKnnMatchesBruteForce) {
   const Matrix3Xf pts = random_points(3000, 11, 5.f);
-  const KdTree tree(pts);
-  for (float max_dist : {std::numeric_limits<float>::infinity(), 0.5f}) {
-    const int k = 20;
-    std::vector<int> ids(static_cast<size_t>(k * pts.cols()));
-    std::vector<float> d2(ids.size());
-    tree.knn_all(k, ids.data(), d2.data(), max_dist * max_dist);
-    for (Index i = 0; i < pts.cols(); ++i) {
-      const auto expected = brute_knn(pts, pts.col(i), k, max_dist * max_dist);
-      ASSERT_EQ(ids[static_cast<size_t>(i * k)], i) << "a point is its own nearest neighbour";
-      for (int j = 0; j < k; ++j) {
-        const size_t at = static_cast<size_t>(i * k + j);
-        if (j < static_cast<int>(expected.size())) {
-          ASSERT_FLOAT_EQ(d2[at], expected[static_cast<size_t>(j)]) << "point " << i << " rank " << j;
-        } else {
-          ASSERT_EQ(ids[at], -1);
+  const KdTree tree(pts, 64);
+  for (const bool avx2 : {true, false}) {
+    KdTree::allow_avx2(avx2);
+    for (const int k : {4, 13, 20, 33}) {
+      for (float max_dist : {std::numeric_limits<float>::infinity(), 0.5f}) {
+        std::vector<int> ids(static_cast<size_t>(k * pts.cols()));
+        std::vector<float> d2(ids.size());
+        tree.knn_all(k, ids.data(), d2.data(), max_dist * max_dist);
+        for (Index i = 0; i < pts.cols(); i += (k == 20 ? 1 : 7)) {
+          const auto expected = brute_knn(pts, pts.col(i), k, max_dist * max_dist);
+          ASSERT_EQ(ids[static_cast<size_t>(i * k)], i) << "a point is its own nearest neighbour";
+          for (int j = 0; j < k; ++j) {
+            const size_t at = static_cast<size_t>(i * k + j);
+            if (j < static_cast<int>(expected.size())) {
+              ASSERT_FLOAT_EQ(d2[at], expected[static_cast<size_t>(j)]) << "point " << i << " rank " << j << " k " << k;
+              ASSERT_FLOAT_EQ((pts.col(ids[at]) - pts.col(i)).squaredNorm(), d2[at]);
+            } else {
+              ASSERT_EQ(ids[at], -1);
+              ASSERT_EQ(d2[at], std::numeric_limits<float>::infinity());
+            }
+          }
         }
       }
     }
   }
+  KdTree::allow_avx2(true);
 }
 
 // Queries walked as one packet get what each gets alone: every count of lanes, k on both sides of the

@@ -28,25 +28,39 @@ namespace baseline = detail::sse2;
 
 std::atomic<bool> g_avx2_allowed{true};
 
-// The packet search's copy for this CPU: AVX2 (kdtree_avx2.cpp) where it has it and it is allowed.
-bool packet_search(const TreeView& tree, int count, const float* const* queries, int k, int* const* slots,
-                   float* const* dists2, const float* max_dist2, float* const* xyz) {
+// Whether the packet searches run their AVX2 copy (kdtree_avx2.cpp): where the CPU has it and it is allowed.
+bool use_avx2() {
 #if defined(ROBICP_KDTREE_AVX2)
   static const bool has_avx2 = [] {
     __builtin_cpu_init();  // in case the first search runs in a static initializer
     return __builtin_cpu_supports("avx2") != 0;
   }();
-  if (has_avx2 && g_avx2_allowed.load(std::memory_order_relaxed))
-    return detail::avx2::knn_packet(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+  return has_avx2 && g_avx2_allowed.load(std::memory_order_relaxed);
+#else
+  return false;
 #endif
-  return baseline::knn_packet(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+}
+
+bool packet_search(const TreeView& tree, int count, const float* const* queries, int k, int* const* ids,
+                   float* const* dists2, const float* max_dist2, float* const* xyz) {
+#if defined(ROBICP_KDTREE_AVX2)
+  if (use_avx2()) return detail::avx2::knn_packet(tree, count, queries, k, ids, dists2, max_dist2, xyz);
+#endif
+  return baseline::knn_packet(tree, count, queries, k, ids, dists2, max_dist2, xyz);
+}
+
+bool all_search(const TreeView& tree, int k, int* ids, float* dists2, float max_dist2) {
+#if defined(ROBICP_KDTREE_AVX2)
+  if (use_avx2()) return detail::avx2::knn_all(tree, k, ids, dists2, max_dist2);
+#endif
+  return baseline::knn_all(tree, k, ids, dists2, max_dist2);
 }
 }  // namespace
 
 void KdTree::allow_avx2(bool allowed) { g_avx2_allowed = allowed; }
 
-// nanoflann builds the tree; searches (tree_search.hpp) walk a compact copy of it, a TreeView. Slots are mapped
-// back to the caller's ids at the boundary.
+// nanoflann builds the tree; searches (tree_search.hpp) walk a compact copy of it, a TreeView, and map its slots
+// back to the caller's ids as they write their answers.
 struct KdTree::Impl {
   using Node = TreeView::Node;
   std::vector<int> original;   // slot -> caller's id
@@ -76,8 +90,10 @@ struct KdTree::Impl {
     }
     view.nodes = nodes.data();
     view.node_count = static_cast<int>(nodes.size());
+    view.size = static_cast<int>(n);
     view.x = x.data(), view.y = y.data(), view.z = z.data();
     view.leaf_box = leaf_box.data();
+    view.original = original.data();
   }
 
   int copy_node(const Tree::Node* node) {
@@ -110,18 +126,9 @@ KdTree::KdTree(Matrix3Xf points, int leaf_size) : points_(std::move(points)) {
 
 KdTree::~KdTree() = default;
 
-// Slots back to the caller's ids; empty slots get distance inf.
-static int finish(int k, int* ids, float* d2, const std::vector<int>& original) {
-  int found = 0;
-  for (int j = 0; j < k; ++j) {
-    if (ids[j] < 0) {
-      d2[j] = std::numeric_limits<float>::infinity();
-    } else {
-      ids[j] = original[static_cast<size_t>(ids[j])];
-      ++found;
-    }
-  }
-  return found;
+// Neighbours found (the others are -1).
+static int found(int k, const int* ids) {
+  return static_cast<int>(std::count_if(ids, ids + k, [](int id) { return id >= 0; }));
 }
 
 int KdTree::knn(const float* q, int k, int* ids, float* d2, float max_dist2) const {
@@ -132,8 +139,8 @@ int KdTree::knn(const float* q, int k, int* ids, float* d2, float max_dist2) con
     return 0;
   }
   const baseline::Walker walker(impl_->view);
-  baseline::k_best(k, ids, d2, max_dist2, [&](auto& result) { walker.search(q, result); });
-  return finish(k, ids, d2, impl_->original);
+  baseline::k_best(k, ids, d2, max_dist2, impl_->view.original, [&](auto& result) { walker.search(q, result); });
+  return found(k, ids);
 }
 
 int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int* ids, float* d2,
@@ -148,8 +155,9 @@ int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int
     valid[s] = ok ? seeds[s] : -1;
   }
   const baseline::Walker walker(impl_->view);
-  baseline::k_best(k, ids, d2, bound_of(q, valid, k, max_dist2), [&](auto& result) { walker.search(q, result); });
-  return finish(k, ids, d2, impl_->original);
+  baseline::k_best(k, ids, d2, bound_of(q, valid, k, max_dist2), impl_->view.original,
+                   [&](auto& result) { walker.search(q, result); });
+  return found(k, ids);
 }
 
 float KdTree::bound_of(const float* q, const int* ids, int n, float cap) const {
@@ -168,10 +176,7 @@ void KdTree::knn_packet(int count, const float* const* queries, int k, int* cons
   if (count == 0) return;
   constexpr float kInf = std::numeric_limits<float>::infinity();
   if (size() > 0) {
-    if (packet_search(impl_->view, count, queries, k, ids, dists2, max_dist2, xyz)) {
-      for (int l = 0; l < count; ++l) finish(k, ids[l], dists2[l], impl_->original);
-      return;
-    }
+    if (packet_search(impl_->view, count, queries, k, ids, dists2, max_dist2, xyz)) return;
   }
   for (int l = 0; l < count; ++l) {
     knn(queries[l], k, ids[l], dists2[l], max_dist2[l]);
@@ -182,39 +187,9 @@ void KdTree::knn_packet(int count, const float* const* queries, int k, int* cons
 }
 
 void KdTree::knn_all(int k, int* ids, float* dists2, float max_dist2) const {
-  if (k <= 0) return;
-  const Impl& t = *impl_;
-  const float* q[kPacket];
-  int* out_ids[kPacket];
-  float* out_d2[kPacket];
-  float bounds[kPacket];
-  const std::vector<int> none(static_cast<size_t>(k), -1);
-  const float* seed_q[kPacket] = {points_.data()};  // the last packet's queries and answers (none at first)
-  const int* seed_ids[kPacket] = {none.data()};
-  int seeds = 1;
-  const size_t n = t.original.size();
-  for (size_t s = 0; s < n; s += kPacket) {
-    // Leaf order: a packet's queries are neighbours of the last packet's. The answer of the nearest of those
-    // bounds each search from the start (offers per query at k = 20: 42 -> 36 against the last query's).
-    const int count = static_cast<int>(std::min<size_t>(kPacket, n - s));
-    for (int l = 0; l < count; ++l) {
-      const int id = t.original[s + static_cast<size_t>(l)];
-      q[l] = points_.col(id).data();
-      out_ids[l] = ids + static_cast<Index>(id) * k;
-      out_d2[l] = dists2 + static_cast<Index>(id) * k;
-      int nearest = 0;
-      float nearest_d2 = std::numeric_limits<float>::infinity();
-      for (int j = 0; j < seeds; ++j) {
-        const float dx = seed_q[j][0] - q[l][0], dy = seed_q[j][1] - q[l][1], dz = seed_q[j][2] - q[l][2];
-        const float d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 < nearest_d2) nearest_d2 = d2, nearest = j;
-      }
-      bounds[l] = bound_of(q[l], seed_ids[nearest], k, max_dist2);
-    }
-    knn_packet(count, q, k, out_ids, out_d2, bounds);
-    for (int l = 0; l < count; ++l) seed_q[l] = q[l], seed_ids[l] = out_ids[l];
-    seeds = count;
-  }
+  if (k <= 0 || all_search(impl_->view, k, ids, dists2, max_dist2)) return;
+  for (Index i = 0; i < size(); ++i)  // k > 32: one search per point
+    knn(points_.col(i).data(), k, ids + i * k, dists2 + i * k, max_dist2);
 }
 
 }  // namespace robicp

@@ -66,8 +66,14 @@ class SortedLanes {
   // k = 20 (BM_Filter*: -5 %).
   void offer(float dist, int id) { static_cast<Derived*>(this)->addPoint(dist, id); }
   float worstDist() const { return d2_[k_ - 1]; }
-  void copy_to(int* ids, float* d2) const {
-    for (int j = 0; j < k_; ++j) ids[j] = ids_[j], d2[j] = d2_[j];
+  int slot(int j) const { return ids_[j]; }
+  // The answer with slots mapped to the caller's ids by `original`; an empty slot gives -1 and +inf.
+  void copy_to(int* ids, float* d2, const int* original) const {
+    for (int j = 0; j < k_; ++j) {
+      const int s = ids_[j];
+      ids[j] = s < 0 ? -1 : original[s];
+      d2[j] = s < 0 ? kInf : d2_[j];
+    }
   }
 
  protected:
@@ -184,14 +190,20 @@ class SimdKnn8 : public SortedLanes<SimdKnn8<V>> {
       prev_id = own_rot_id;
     }
   }
-  // SortedLanes::copy_to by vectors: scalar reads of the just-stored vectors stalled (40 % of packet_with at k = 20).
-  void copy_to(int* ids, float* d2) const {
+  // SortedLanes::copy_to by vectors, ids gathered: scalar reads of the just-stored vectors stalled (40 % of
+  // packet_with at k = 20, then the slot -> id mapping of the stored answer 3 % of an indoor registration).
+  void copy_to(int* ids, float* d2, const int* original) const {
     const int k = Base::k_;
+    const __m256i none = _mm256_set1_epi32(-1);
     for (int v = 0; v < V; ++v) {
       const int lanes = k - 8 * v < 8 ? k - 8 * v : 8;
       const __m256i mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(lanes), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-      _mm256_maskstore_ps(d2 + 8 * v, mask, _mm256_load_ps(Base::d2_ + 8 * v));
-      _mm256_maskstore_epi32(ids + 8 * v, mask, _mm256_load_si256(reinterpret_cast<const __m256i*>(Base::ids_) + v));
+      const __m256i slots = _mm256_load_si256(reinterpret_cast<const __m256i*>(Base::ids_) + v);
+      const __m256i found = _mm256_cmpgt_epi32(slots, none);
+      const __m256i id = _mm256_mask_i32gather_epi32(none, original, slots, found, 4);
+      const __m256 d = _mm256_blendv_ps(_mm256_set1_ps(kInf), _mm256_load_ps(Base::d2_ + 8 * v), _mm256_castsi256_ps(found));
+      _mm256_maskstore_ps(d2 + 8 * v, mask, d);
+      _mm256_maskstore_epi32(ids + 8 * v, mask, id);
     }
   }
 };
@@ -424,32 +436,37 @@ struct Walker : TreeView {
   }
 };
 
-// The k best of a search from `bound` into ids/d2 (as slots): SimdKnn where it applies, else BoundedKnn.
+// The k best of a search from `bound` into ids/d2 as the caller's ids (`original` maps slots; an empty slot
+// gives -1 and +inf): SimdKnn where it applies, else BoundedKnn.
 template <class Search>
-void k_best(int k, int* ids, float* d2, float bound, Search&& search) {
+void k_best(int k, int* ids, float* d2, float bound, const int* original, Search&& search) {
 #if defined(__SSE2__)
   if (k <= 4) {
     SimdKnn4 result;
     result.reset(k, bound);
     search(result);
-    result.copy_to(ids, d2);
+    result.copy_to(ids, d2, original);
     return;
   }
   if (k <= SimdKnn::kMax) {
     SimdKnn result(k, bound);
     search(result);
-    result.copy_to(ids, d2);
+    result.copy_to(ids, d2, original);
     return;
   }
 #endif
   BoundedKnn result(k, ids, d2, bound);
   search(result);
+  for (int j = 0; j < k; ++j) {
+    if (ids[j] < 0) d2[j] = kInf;
+    else ids[j] = original[ids[j]];
+  }
 }
 
 #if defined(__SSE2__)
-// knn_packet's search with result type R; answers as slots (the caller maps them to ids).
+// knn_packet's search with result type R.
 template <class R>
-void packet_with(const TreeView& tree, int count, const float* const* queries, int k, int* const* slots,
+void packet_with(const TreeView& tree, int count, const float* const* queries, int k, int* const* ids,
                  float* const* dists2, const float* max_dist2, float* const* xyz) {
   const Walker w(tree);
   Walker::Packet<R> p;
@@ -464,10 +481,10 @@ void packet_with(const TreeView& tree, int count, const float* const* queries, i
   }
   w.search_packet(p, count);
   for (int l = 0; l < count; ++l) {
-    p.result[l]->copy_to(slots[l], dists2[l]);
+    p.result[l]->copy_to(ids[l], dists2[l], w.original);
     if (xyz != nullptr)  // from the slots just scanned, still in cache
       for (int j = 0; j < k; ++j) {
-        const int s = slots[l][j];
+        const int s = p.result[l]->slot(j);
         const int at = s < 0 ? 0 : s;
         xyz[l][j] = s < 0 ? kInf : w.x[at];
         xyz[l][k + j] = s < 0 ? kInf : w.y[at];
@@ -476,23 +493,101 @@ void packet_with(const TreeView& tree, int count, const float* const* queries, i
   }
 }
 
-bool knn_packet(const TreeView& tree, int count, const float* const* queries, int k, int* const* slots,
-                float* const* dists2, const float* max_dist2, float* const* xyz) {
-  if (k <= 0 || k > SimdKnn::kMax || tree.node_count == 0) return false;
+// The bound that a nearby query's answer `seed` (k slots) gives query q: KdTree::bound_of on slots, the k
+// points' farthest from q, at most cap; cap if the seed found fewer than k.
+template <class R>
+float bound_from(const Walker& w, const R& seed, int k, const float* q, float cap) {
+  float worst = 0;
+  for (int j = 0; j < k; ++j) {
+    const int s = seed.slot(j);
+    if (s < 0) return cap;
+    const float dx = w.x[s] - q[0], dy = w.y[s] - q[1], dz = w.z[s] - q[2];
+    const float d = dx * dx + dy * dy + dz * dz;
+    worst = worst < d ? d : worst;
+  }
+  const float b = bound_covering(worst);
+  return b < cap ? b : cap;
+}
+
+// knn_all with result type R: the tree's points as queries, a packet at a time in slot (leaf) order, so a
+// packet's queries are neighbours of the last packet's; the answer of the nearest of those bounds each search
+// from the start (offers per query at k = 20: 42 -> 36 against the last query's). The last packet's lists
+// stay in place as the seeds: their slots index the coordinates the walk just read.
+template <class R>
+void all_with(const TreeView& tree, int k, int* ids, float* dists2, float max_dist2) {
+  constexpr int kLanes = Walker::Packet<R>::kLanes;
+  const Walker w(tree);
+  Walker::Packet<R> p;
+  R lists[2][kLanes];
+  float q[kLanes][3];
+  int seeds = 0;  // queries in the packet before: slots s - kLanes, ...
+  for (int s = 0, b = 0; s < tree.size; s += kLanes, b ^= 1) {
+    const int count = tree.size - s < kLanes ? tree.size - s : kLanes;
+    R* res = lists[b];
+    const R* last = lists[b ^ 1];
+    for (int l = 0; l < kLanes; ++l) {
+      const int src = s + (l < count ? l : 0);  // idle lanes: a copy of lane 0, never active
+      q[l][0] = w.x[src], q[l][1] = w.y[src], q[l][2] = w.z[src];
+      float bound = 0.f;
+      if (l < count) {
+        int nearest = 0;
+        float nearest_d2 = kInf;
+        for (int j = 0; j < seeds; ++j) {
+          const int t = s - kLanes + j;
+          const float dx = w.x[t] - q[l][0], dy = w.y[t] - q[l][1], dz = w.z[t] - q[l][2];
+          const float d2 = dx * dx + dy * dy + dz * dz;
+          if (d2 < nearest_d2) nearest_d2 = d2, nearest = j;
+        }
+        bound = seeds > 0 ? bound_from(w, last[nearest], k, q[l], max_dist2) : max_dist2;
+      }
+      for (int d = 0; d < 3; ++d) p.q[d][l] = q[l][d];
+      p.query[l] = q[l];
+      res[l].reset(k, bound);
+      p.result[l] = &res[l];
+      p.worst[l] = res[l].worstDist();
+    }
+    w.search_packet(p, count);
+    for (int l = 0; l < count; ++l) {
+      const long row = static_cast<long>(w.original[s + l]) * k;
+      res[l].copy_to(ids + row, dists2 + row, w.original);
+    }
+    seeds = count;
+  }
+}
+
+template <class R>
+struct Tag {
+  using type = R;
+};
+
+// Calls f(Tag<R>{}) with this copy's k-best list type for k in [1, 32].
+template <class F>
+void with_list(int k, F&& f) {
 #if defined(__AVX2__)
   if (k > 4) {  // one SSE vector holds k <= 4: nothing to gain below
     const int vectors = (k + 7) / 8;
-    if (vectors == 1) packet_with<SimdKnn8<1>>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
-    if (vectors == 2) packet_with<SimdKnn8<2>>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
-    if (vectors == 3) packet_with<SimdKnn8<3>>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
-    if (vectors == 4) packet_with<SimdKnn8<4>>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
-    return true;
+    if (vectors == 1) return f(Tag<SimdKnn8<1>>{});
+    if (vectors == 2) return f(Tag<SimdKnn8<2>>{});
+    if (vectors == 3) return f(Tag<SimdKnn8<3>>{});
+    return f(Tag<SimdKnn8<4>>{});
   }
 #endif
-  if (k <= 4)
-    packet_with<SimdKnn4>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
-  else
-    packet_with<SimdKnn>(tree, count, queries, k, slots, dists2, max_dist2, xyz);
+  if (k <= 4) return f(Tag<SimdKnn4>{});
+  return f(Tag<SimdKnn>{});
+}
+
+bool knn_packet(const TreeView& tree, int count, const float* const* queries, int k, int* const* ids,
+                float* const* dists2, const float* max_dist2, float* const* xyz) {
+  if (k <= 0 || k > SimdKnn::kMax || tree.node_count == 0) return false;
+  with_list(k, [&](auto tag) {
+    packet_with<typename decltype(tag)::type>(tree, count, queries, k, ids, dists2, max_dist2, xyz);
+  });
+  return true;
+}
+
+bool knn_all(const TreeView& tree, int k, int* ids, float* dists2, float max_dist2) {
+  if (k <= 0 || k > SimdKnn::kMax || tree.node_count == 0) return false;
+  with_list(k, [&](auto tag) { all_with<typename decltype(tag)::type>(tree, k, ids, dists2, max_dist2); });
   return true;
 }
 #else
@@ -500,6 +595,7 @@ bool knn_packet(const TreeView&, int, const float* const*, int, int* const*, flo
                 float* const*) {
   return false;
 }
+bool knn_all(const TreeView&, int, int*, float*, float) { return false; }
 #endif
 
 }  // namespace robicp::detail::ROBICP_ISA

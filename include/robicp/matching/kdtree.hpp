@@ -51,7 +51,7 @@ class KdTree {
 
   // kNN of every point of the tree itself (each is its own first neighbour): ids and dists2 hold k entries
   // per point, in the caller's order. Queries run in leaf order, each bounded by the answer of the nearest
-  // query of the packet before.
+  // query of the packet before (k <= 32; above, one unseeded search per point).
   void knn_all(int k, int* ids, float* dists2, float max_dist2 = std::numeric_limits<float>::infinity()) const;
 
  private:
