@@ -226,7 +226,7 @@ TEST(KdTree, PacketMatchesSingleQueries) {
   const Matrix3Xf queries = random_points(400, 12, 7.f);
   for (const bool avx2 : {true, false}) {
     KdTree::allow_avx2(avx2);
-    for (int k : {1, 4, 5, 8, 9, 20, 32, 33}) {
+    for (int k : {1, 4, 5, 7, 8, 9, 11, 14, 20, 32, 33}) {  // every tail of an 8-lane list
       for (int count = 1; count <= KdTree::kPacket; ++count) {
         for (Index first = 0; first + count <= queries.cols(); first += 37) {
           const float* q[KdTree::kPacket];

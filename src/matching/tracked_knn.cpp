@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <cstring>
 #include <utility>
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 namespace robicp {
 
@@ -46,6 +49,26 @@ int sorted_four(const float* d, const int* t_ids, int* ids, float* d2) {
   }
   return members;
 }
+#if defined(__SSE2__)
+// Columns c, c + 1, c + 2, c + 3 of a 3 x N column-major float matrix (12 floats from p) as x, y, z lanes.
+void columns4(const float* p, __m128& x, __m128& y, __m128& z) {
+  const __m128 a = _mm_loadu_ps(p), b = _mm_loadu_ps(p + 4), c = _mm_loadu_ps(p + 8);  // x0y0z0x1 y1z1x2y2 z2x3y3z3
+  x = _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(2, 2, 3, 0)), _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2)),
+                     _MM_SHUFFLE(2, 0, 1, 0));
+  y = _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1)), _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3)),
+                     _MM_SHUFFLE(2, 0, 2, 0));
+  z = _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2)), _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 3, 0, 0)),
+                     _MM_SHUFFLE(2, 0, 2, 0));
+}
+
+// (a * a + b * b) + c * c lane by lane (four_distances' order), and a * a + (b * b + c * c) (Eigen's squaredNorm).
+__m128 sum_squares(__m128 a, __m128 b, __m128 c) {
+  return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a, a), _mm_mul_ps(b, b)), _mm_mul_ps(c, c));
+}
+__m128 eigen_squared_norm(__m128 a, __m128 b, __m128 c) {
+  return _mm_add_ps(_mm_mul_ps(a, a), _mm_add_ps(_mm_mul_ps(b, b), _mm_mul_ps(c, c)));
+}
+#endif
 }  // namespace
 
 std::vector<Index> spatial_order(const Matrix3Xf& pts) {
@@ -102,6 +125,9 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
   float bounds[KdTree::kPacket];
   int count = 0;
   Index last = -1;  // the last query searched (its answer is known)
+  Index block = 0;  // the paper's k = 3: queries [block - 4, block) tested at once; `fails` their verdicts
+  unsigned fails = 0;
+  float block_bounds[4];
   for (Index i = 0; i < n; ++i) {
     const float* q = queries.col(i).data();
     float bound = kInf;  // squared distance that the tracked set's members are all within, now
@@ -109,8 +135,16 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
       // No tracked set yet: the last searched query is a neighbour (spatial order) and its kk distinct
       // answers bound this one's kk-th distance.
       if (last >= 0) bound = tree_.bound_of(q, tracked_ids_.data() + last * kk_, kk_);
-    } else if (reuse(q, i, bound)) {
-      continue;
+    } else {
+      if (i >= block && i + 4 <= n && k_ == 3 && kk_ == 4) {
+        fails = three_fails4(queries, i, block_bounds);
+        block = i + 4;
+      }
+      const int lane = static_cast<int>(i - (block - 4));
+      if (i < block && (fails >> lane & 1u) != 0)
+        bound = block_bounds[lane];  // reuse would fail: search
+      else if (reuse(q, i, bound))
+        continue;
     }
     pending[count] = i;
     // The members' new distances bound the kk-th neighbour (kk distinct points are within), so the search
@@ -162,6 +196,56 @@ bool TrackedKnn::may_skip_three(const float* d, float outsider_min, float& bound
   const float kth = std::sqrt(std::max(std::min(hi01, hi23), std::max(lo01, lo23)));  // the second largest
   const float margin = 1e-5f * (1.f + kth);
   return outsider_min > max_dist_ + margin || (kth <= max_dist_ && outsider_min > kth + margin);
+}
+
+// reuse's first test for k = 3 (four_distances, then may_skip_three) on queries i .. i + 3 at once, each in an
+// SSE lane with the same float operations: bit l set if query i + l has a full set of 4 and fails the test (it
+// needs the tree; bound[l] then as may_skip_three sets it). The scalar test was 12 % of a study's time.
+unsigned TrackedKnn::three_fails4(const Matrix3Xf& queries, Index i, float* bound) const {
+#if defined(__SSE2__)
+  __m128 qx, qy, qz, ax, ay, az;
+  columns4(queries.col(i).data(), qx, qy, qz);
+  columns4(anchors_.col(i).data(), ax, ay, az);
+  const __m128 moved = _mm_sqrt_ps(eigen_squared_norm(_mm_sub_ps(qx, ax), _mm_sub_ps(qy, ay), _mm_sub_ps(qz, az)));
+  // The members' coordinates, query by query (4 x, 4 y, 4 z), turned into member by member.
+  const float* t = tracked_xyz_.data() + i * 12;
+  __m128 x[4], y[4], z[4];
+  for (int l = 0; l < 4; ++l)
+    x[l] = _mm_loadu_ps(t + 12 * l), y[l] = _mm_loadu_ps(t + 12 * l + 4), z[l] = _mm_loadu_ps(t + 12 * l + 8);
+  _MM_TRANSPOSE4_PS(x[0], x[1], x[2], x[3]);
+  _MM_TRANSPOSE4_PS(y[0], y[1], y[2], y[3]);
+  _MM_TRANSPOSE4_PS(z[0], z[1], z[2], z[3]);
+  __m128 d[4];
+  for (int j = 0; j < 4; ++j) d[j] = sum_squares(_mm_sub_ps(x[j], qx), _mm_sub_ps(y[j], qy), _mm_sub_ps(z[j], qz));
+  // std::max(a, b) is _mm_max_ps(b, a) and std::min(a, b) is _mm_min_ps(b, a), NaN included.
+  const __m128 hi01 = _mm_max_ps(d[1], d[0]), lo01 = _mm_min_ps(d[1], d[0]);
+  const __m128 hi23 = _mm_max_ps(d[3], d[2]), lo23 = _mm_min_ps(d[3], d[2]);
+  const __m128 far = _mm_max_ps(hi23, hi01);
+  _mm_storeu_ps(bound, _mm_add_ps(_mm_mul_ps(far, _mm_set1_ps(1 + 1e-5f)), _mm_set1_ps(std::numeric_limits<float>::min())));
+  const __m128 kth = _mm_sqrt_ps(_mm_max_ps(_mm_max_ps(lo23, lo01), _mm_min_ps(hi23, hi01)));
+  const __m128 margin = _mm_mul_ps(_mm_set1_ps(1e-5f), _mm_add_ps(_mm_set1_ps(1.f), kth));
+  const float* td = tracked_d_.data() + i * 4;
+  const __m128 outsider_min = _mm_sub_ps(_mm_setr_ps(td[3], td[7], td[11], td[15]), moved);
+  const __m128 max_dist = _mm_set1_ps(max_dist_);
+  const __m128 skip = _mm_or_ps(_mm_cmpgt_ps(outsider_min, _mm_add_ps(max_dist, margin)),
+                                _mm_and_ps(_mm_cmple_ps(kth, max_dist), _mm_cmpgt_ps(outsider_min, _mm_add_ps(kth, margin))));
+  const int* ids = tracked_ids_.data() + i * 4;
+  const unsigned full = unsigned{ids[3] >= 0} | unsigned{ids[7] >= 0} << 1 | unsigned{ids[11] >= 0} << 2 |
+                        unsigned{ids[15] >= 0} << 3;
+  return full & ~static_cast<unsigned>(_mm_movemask_ps(skip));
+#else
+  unsigned out = 0;
+  for (int l = 0; l < 4; ++l) {
+    const Index at = i + l;
+    const float* q = queries.col(at).data();
+    if (tracked_ids_[static_cast<size_t>(at * 4 + 3)] < 0) continue;
+    float d[4];
+    four_distances(q, tracked_xyz_.data() + at * 12, d);
+    const float moved = (Eigen::Map<const Eigen::Vector3f>(q) - anchors_.col(at)).norm();
+    if (!may_skip_three(d, tracked_d_[static_cast<size_t>(at * 4 + 3)] - moved, bound[l])) out |= 1u << l;
+  }
+  return out;
+#endif
 }
 
 // The members' new squared distances from q, closest first (equal ones in tracked order), into ids / d2;

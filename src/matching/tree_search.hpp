@@ -196,15 +196,32 @@ class SimdKnn8 : public SortedLanes<SimdKnn8<V>> {
     const int k = Base::k_;
     const __m256i none = _mm256_set1_epi32(-1);
     for (int v = 0; v < V; ++v) {
-      const int lanes = k - 8 * v < 8 ? k - 8 * v : 8;
-      const __m256i mask = _mm256_cmpgt_epi32(_mm256_set1_epi32(lanes), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
       const __m256i slots = _mm256_load_si256(reinterpret_cast<const __m256i*>(Base::ids_) + v);
       const __m256i found = _mm256_cmpgt_epi32(slots, none);
       const __m256i id = _mm256_mask_i32gather_epi32(none, original, slots, found, 4);
       const __m256 d = _mm256_blendv_ps(_mm256_set1_ps(kInf), _mm256_load_ps(Base::d2_ + 8 * v), _mm256_castsi256_ps(found));
-      _mm256_maskstore_ps(d2 + 8 * v, mask, d);
-      _mm256_maskstore_epi32(ids + 8 * v, mask, id);
+      const int lanes = k - 8 * v < 8 ? k - 8 * v : 8;
+      store_first(ids + 8 * v, id, lanes);
+      store_first(reinterpret_cast<int*>(d2 + 8 * v), _mm256_castps_si256(d), lanes);
     }
+  }
+
+ private:
+  // The first `lanes` (1..8) of v to p, by whole stores: AVX2's masked stores cost more than the gather.
+  static void store_first(int* p, __m256i v, int lanes) {
+    if (lanes == 8) return _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v);
+    __m128i part = _mm256_castsi256_si128(v);
+    if (lanes >= 4) {
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(p), part);
+      part = _mm256_extracti128_si256(v, 1);
+      p += 4, lanes -= 4;
+    }
+    if (lanes >= 2) {
+      _mm_storel_epi64(reinterpret_cast<__m128i*>(p), part);
+      part = _mm_srli_si128(part, 8);
+      p += 2, lanes -= 2;
+    }
+    if (lanes == 1) *p = _mm_cvtsi128_si32(part);
   }
 };
 #endif

@@ -1,6 +1,10 @@
 #include "robicp/pipeline/icp.hpp"
 
 #include <chrono>
+#include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "robicp/error.hpp"
 #include "robicp/matching/tracked_knn.hpp"
@@ -41,16 +45,29 @@ struct Workspace {
 
 // Stage 2: the k nearest reference points of every moved reading point (knn, updated), as pairs within maxDist.
 void collect_pairs(const TrackedKnn& knn, Workspace& ws) {
-  ws.reading_ids.clear();
-  ws.reference_ids.clear();
+  const size_t most = static_cast<size_t>(ws.moved.cols()) * static_cast<size_t>(knn.k());
+  ws.reading_ids.resize(most);
+  ws.reference_ids.resize(most);
+  size_t m = 0;
   for (Index i = 0; i < ws.moved.cols(); ++i) {
     const int* ids = knn.ids(i);
-    for (int j = 0; j < knn.k(); ++j) {
-      if (ids[j] < 0) continue;
-      ws.reading_ids.push_back(static_cast<int>(i));
-      ws.reference_ids.push_back(ids[j]);
+    for (int j = 0; j < knn.k(); ++j) {  // written always, kept if valid: no branch to mispredict
+      ws.reading_ids[m] = static_cast<int>(i);
+      ws.reference_ids[m] = ids[j];
+      m += ids[j] >= 0;
     }
   }
+  ws.reading_ids.resize(m);
+  ws.reference_ids.resize(m);
+}
+
+// x <- sqrt(x), 4 at a time where SSE2 is: exactly rounded as std::sqrt (Eigen's fast-math sqrt is not).
+void sqrt_in_place(Eigen::ArrayXf& x) {
+  Index i = 0;
+#if defined(__SSE2__)
+  for (; i + 4 <= x.size(); i += 4) _mm_storeu_ps(x.data() + i, _mm_sqrt_ps(_mm_loadu_ps(x.data() + i)));
+#endif
+  for (; i < x.size(); ++i) x[i] = std::sqrt(x[i]);
 }
 
 // Errors of the valid pairs: point-to-point always, point-to-plane when a filter asks for it.
@@ -60,9 +77,25 @@ void compute_errors(const Reference& ref, bool point_to_plane, Workspace& ws) {
   if (point_to_plane) ws.p2plane.resize(m);
   for (Index j = 0; j < m; ++j) {
     const Eigen::Vector3f d = ws.moved.col(ws.reading_ids[j]) - ref.cloud.points.col(ws.reference_ids[j]);
-    ws.p2p[j] = d.norm();
+    ws.p2p[j] = d.squaredNorm();
     if (point_to_plane) ws.p2plane[j] = std::abs(ref.cloud.normals.col(ws.reference_ids[j]).dot(d));
   }
+  sqrt_in_place(ws.p2p);  // d.norm(), in SIMD: one square root at a time was 40 % of this loop (study)
+}
+
+// What the weights say in one pass: how many exceed FLT_MIN, whether one is positive, whether all are finite.
+struct WeightSummary {
+  Index kept = 0;
+  bool any_positive = false, finite = true;
+};
+WeightSummary summarize(const Eigen::ArrayXf& w) {
+  WeightSummary s;
+  for (Index i = 0; i < w.size(); ++i) {
+    s.kept += w[i] > std::numeric_limits<float>::min();
+    s.any_positive |= w[i] > 0;
+    s.finite &= std::isfinite(w[i]);
+  }
+  return s;
 }
 
 CheckStatus run_checkers(const std::vector<std::shared_ptr<const TransformationChecker>>& checkers,
@@ -246,12 +279,12 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     }
     // Robust filters floor rejected weights at FLT_MIN, as libpointmatcher does, so that a filter rejecting
     // everything degrades to L2 (paper, Results); the ratio counts those as rejected.
-    const Index kept = (ws.weights > std::numeric_limits<float>::min()).count();
-    r.inlier_ratio = static_cast<double>(kept) / static_cast<double>(ws.weights.size());
+    const WeightSummary w = summarize(ws.weights);
+    r.inlier_ratio = static_cast<double>(w.kept) / static_cast<double>(ws.weights.size());
     r.times.outliers += since(t0);
-    if (!(ws.weights > 0).any() || !ws.weights.allFinite()) {
+    if (!w.any_positive || !w.finite) {
       r.status = Status::Failed;
-      r.message = ws.weights.allFinite() ? "every match was rejected by the outlier filters" : "an outlier filter gave a non-finite weight";
+      r.message = w.finite ? "every match was rejected by the outlier filters" : "an outlier filter gave a non-finite weight";
       break;
     }
 

@@ -38,6 +38,7 @@ class TrackedKnn {
   bool reuse(const float* q, Index i, float& bound);
   int member_distances(const float* q, Index i, int* ids, float* d2) const;
   bool may_skip_three(const float* d, float outsider_min, float& bound) const;
+  unsigned three_fails4(const Matrix3Xf& queries, Index i, float* bound) const;
 
   const KdTree& tree_;
   int k_, kk_;        // matches kept; neighbours tracked (k + 1 when the tree has them)
