@@ -2,6 +2,7 @@
 // Run: build/bench/bench_stages
 #include <benchmark/benchmark.h>
 
+#include "robicp/filters/surface_normal.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/matching/kdtree.hpp"
 #include "robicp/minimizers/point_to_plane.hpp"
@@ -55,10 +56,10 @@ void BM_KnnQuery(benchmark::State& state) {
   state.counters["ns_per_query"] = benchmark::Counter(1e-9 * static_cast<double>(q.cols()),
                                                       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-// SurfaceNormal's search: the k nearest of every point of the indoor scan 0 among its own points (leaf 64).
+// SurfaceNormal's search: the k nearest of every point of the indoor scan 0 among its own points (its leaf size).
 void BM_KnnAll(benchmark::State& state) {
   static const PointCloud cloud = read_cloud(std::string(ROBICP_DATA_DIR) + "/libpointmatcher/indoor-cloud_0.vtk");
-  const KdTree tree(cloud.points, 64);
+  const KdTree tree(cloud.points, SurfaceNormalFilter::kTreeLeaf);
   const int k = static_cast<int>(state.range(0));
   std::vector<int> ids(static_cast<size_t>(k * cloud.size()));
   std::vector<float> d2(ids.size());

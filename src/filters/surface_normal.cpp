@@ -14,11 +14,6 @@ namespace robicp {
 
 namespace {
 
-// Leaf size of the neighbourhood tree: k = 20 searches scan several leaves; 32 and 64 beat 16 by 5-8 % and 8 or
-// 128 lose (BM_Filter*, session 5). 64 searches as fast as 32 and its build (nanoflann) is 1 ms shorter at
-// 37 k points (session 8).
-constexpr int kTreeLeaf = 64;
-
 // PCA of one neighbourhood, with what libpointmatcher derives from it.
 struct Pca {
   Eigen::Vector3f mean_offset = Eigen::Vector3f::Zero();  // neighbours' mean minus the point

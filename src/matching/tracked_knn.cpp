@@ -125,9 +125,8 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
   float bounds[KdTree::kPacket];
   int count = 0;
   Index last = -1;  // the last query searched (its answer is known)
-  Index block = 0;  // the paper's k = 3: queries [block - 4, block) tested at once; `fails` their verdicts
-  unsigned fails = 0;
-  float block_bounds[4];
+  Index block = 0;  // the paper's k = 3: queries [block - 4, block) tested at once, their verdicts in three
+  Three4 three;
   for (Index i = 0; i < n; ++i) {
     const float* q = queries.col(i).data();
     float bound = kInf;  // squared distance that the tracked set's members are all within, now
@@ -137,14 +136,22 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
       if (last >= 0) bound = tree_.bound_of(q, tracked_ids_.data() + last * kk_, kk_);
     } else {
       if (i >= block && i + 4 <= n && k_ == 3 && kk_ == 4) {
-        fails = three_fails4(queries, i, block_bounds);
+        test_three4(queries, i, three);
         block = i + 4;
       }
       const int lane = static_cast<int>(i - (block - 4));
-      if (i < block && (fails >> lane & 1u) != 0)
-        bound = block_bounds[lane];  // reuse would fail: search
-      else if (reuse(q, i, bound))
+      if (i < block && (three.full >> lane & 1u) != 0) {  // reuse's test done: its verdict, or what follows it
+        if ((three.fails >> lane & 1u) != 0) {
+          bound = three.bound[lane];
+        } else {
+          int ids[4];
+          float d2[4];
+          const int members = sorted_four(three.d[lane], tracked_ids_.data() + i * 4, ids, d2);
+          if (accept(i, ids, d2, members, three.outsider_min[lane], bound)) continue;
+        }
+      } else if (reuse(q, i, bound)) {
         continue;
+      }
     }
     pending[count] = i;
     // The members' new distances bound the kk-th neighbour (kk distinct points are within), so the search
@@ -199,9 +206,10 @@ bool TrackedKnn::may_skip_three(const float* d, float outsider_min, float& bound
 }
 
 // reuse's first test for k = 3 (four_distances, then may_skip_three) on queries i .. i + 3 at once, each in an
-// SSE lane with the same float operations: bit l set if query i + l has a full set of 4 and fails the test (it
-// needs the tree; bound[l] then as may_skip_three sets it). The scalar test was 12 % of a study's time.
-unsigned TrackedKnn::three_fails4(const Matrix3Xf& queries, Index i, float* bound) const {
+// SSE lane with the same float operations (the scalar test was 12 % of a study's time); see Three4.
+void TrackedKnn::test_three4(const Matrix3Xf& queries, Index i, Three4& out) const {
+  const int* ids = tracked_ids_.data() + i * 4;
+  const float* td = tracked_d_.data() + i * 4;
 #if defined(__SSE2__)
   __m128 qx, qy, qz, ax, ay, az;
   columns4(queries.col(i).data(), qx, qy, qz);
@@ -221,30 +229,28 @@ unsigned TrackedKnn::three_fails4(const Matrix3Xf& queries, Index i, float* boun
   const __m128 hi01 = _mm_max_ps(d[1], d[0]), lo01 = _mm_min_ps(d[1], d[0]);
   const __m128 hi23 = _mm_max_ps(d[3], d[2]), lo23 = _mm_min_ps(d[3], d[2]);
   const __m128 far = _mm_max_ps(hi23, hi01);
-  _mm_storeu_ps(bound, _mm_add_ps(_mm_mul_ps(far, _mm_set1_ps(1 + 1e-5f)), _mm_set1_ps(std::numeric_limits<float>::min())));
+  _mm_storeu_ps(out.bound, _mm_add_ps(_mm_mul_ps(far, _mm_set1_ps(1 + 1e-5f)), _mm_set1_ps(std::numeric_limits<float>::min())));
   const __m128 kth = _mm_sqrt_ps(_mm_max_ps(_mm_max_ps(lo23, lo01), _mm_min_ps(hi23, hi01)));
   const __m128 margin = _mm_mul_ps(_mm_set1_ps(1e-5f), _mm_add_ps(_mm_set1_ps(1.f), kth));
-  const float* td = tracked_d_.data() + i * 4;
   const __m128 outsider_min = _mm_sub_ps(_mm_setr_ps(td[3], td[7], td[11], td[15]), moved);
   const __m128 max_dist = _mm_set1_ps(max_dist_);
   const __m128 skip = _mm_or_ps(_mm_cmpgt_ps(outsider_min, _mm_add_ps(max_dist, margin)),
                                 _mm_and_ps(_mm_cmple_ps(kth, max_dist), _mm_cmpgt_ps(outsider_min, _mm_add_ps(kth, margin))));
-  const int* ids = tracked_ids_.data() + i * 4;
-  const unsigned full = unsigned{ids[3] >= 0} | unsigned{ids[7] >= 0} << 1 | unsigned{ids[11] >= 0} << 2 |
-                        unsigned{ids[15] >= 0} << 3;
-  return full & ~static_cast<unsigned>(_mm_movemask_ps(skip));
+  _mm_storeu_ps(out.outsider_min, outsider_min);
+  _MM_TRANSPOSE4_PS(d[0], d[1], d[2], d[3]);  // back to query by query
+  for (int l = 0; l < 4; ++l) _mm_storeu_ps(out.d[l], d[l]);
+  out.full = unsigned{ids[3] >= 0} | unsigned{ids[7] >= 0} << 1 | unsigned{ids[11] >= 0} << 2 | unsigned{ids[15] >= 0} << 3;
+  out.fails = out.full & ~static_cast<unsigned>(_mm_movemask_ps(skip));
 #else
-  unsigned out = 0;
+  out.full = out.fails = 0;
   for (int l = 0; l < 4; ++l) {
-    const Index at = i + l;
-    const float* q = queries.col(at).data();
-    if (tracked_ids_[static_cast<size_t>(at * 4 + 3)] < 0) continue;
-    float d[4];
-    four_distances(q, tracked_xyz_.data() + at * 12, d);
-    const float moved = (Eigen::Map<const Eigen::Vector3f>(q) - anchors_.col(at)).norm();
-    if (!may_skip_three(d, tracked_d_[static_cast<size_t>(at * 4 + 3)] - moved, bound[l])) out |= 1u << l;
+    if (ids[4 * l + 3] < 0) continue;
+    out.full |= 1u << l;
+    const float* q = queries.col(i + l).data();
+    four_distances(q, tracked_xyz_.data() + (i + l) * 12, out.d[l]);
+    out.outsider_min[l] = td[4 * l + 3] - (Eigen::Map<const Eigen::Vector3f>(q) - anchors_.col(i + l)).norm();
+    if (!may_skip_three(out.d[l], out.outsider_min[l], out.bound[l])) out.fails |= 1u << l;
   }
-  return out;
 #endif
 }
 
@@ -293,6 +299,12 @@ bool TrackedKnn::reuse(const float* q, Index i, float& bound) {
   } else {
     members = member_distances(q, i, ids, d2);
   }
+  return accept(i, ids, d2, members, outsider_min, bound);
+}
+
+// reuse's verdict from the members' new distances (ids / d2, closest first): true, and the answer written, if no
+// outsider can have come closer.
+bool TrackedKnn::accept(Index i, const int* ids, const float* d2, int members, float outsider_min, float& bound) {
   // The kk members (distinct: one search's answer) bound the kk-th neighbour.
   if (members == kk_) bound = KdTree::bound_covering(d2[kk_ - 1]);
   const int have = std::min(members, k_);

@@ -510,8 +510,8 @@ void packet_with(const TreeView& tree, int count, const float* const* queries, i
   }
 }
 
-// The bound that a nearby query's answer `seed` (k slots) gives query q: KdTree::bound_of on slots, the k
-// points' farthest from q, at most cap; cap if the seed found fewer than k.
+// The bound that a nearby query's answer `seed` (k slots) gives query q: KdTree::bound_of on slots (the same
+// floats), the k points' farthest from q, at most cap; cap if the seed found fewer than k.
 template <class R>
 float bound_from(const Walker& w, const R& seed, int k, const float* q, float cap) {
   float worst = 0;
@@ -519,7 +519,7 @@ float bound_from(const Walker& w, const R& seed, int k, const float* q, float ca
     const int s = seed.slot(j);
     if (s < 0) return cap;
     const float dx = w.x[s] - q[0], dy = w.y[s] - q[1], dz = w.z[s] - q[2];
-    const float d = dx * dx + dy * dy + dz * dz;
+    const float d = dx * dx + (dy * dy + dz * dz);  // Eigen's squaredNorm order, as in bound_of
     worst = worst < d ? d : worst;
   }
   const float b = bound_covering(worst);

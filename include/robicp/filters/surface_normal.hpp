@@ -36,6 +36,10 @@ class SurfaceNormalFilter : public DataFilter {
     return (8 * static_cast<std::uint64_t>(o_.knn) + 196) * static_cast<std::uint64_t>(points);
   }
   const SurfaceNormalOptions& options() const { return o_; }
+  // Leaf size of the neighbourhood tree: k = 20 searches scan several leaves; 32 and 64 beat 16 by 5-8 % and 8 or
+  // 128 lose (BM_Filter*, session 5); 64 searches as fast as 32 and its build (nanoflann) is 1 ms shorter at 37 k
+  // points (session 8).
+  static constexpr int kTreeLeaf = 64;
 
  private:
   void run(PointCloud& cloud, const MaxDensityFilter* thin, Rng& rng) const;

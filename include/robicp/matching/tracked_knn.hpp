@@ -37,8 +37,16 @@ class TrackedKnn {
   void search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count);
   bool reuse(const float* q, Index i, float& bound);
   int member_distances(const float* q, Index i, int* ids, float* d2) const;
+  bool accept(Index i, const int* ids, const float* d2, int members, float outsider_min, float& bound);
   bool may_skip_three(const float* d, float outsider_min, float& bound) const;
-  unsigned three_fails4(const Matrix3Xf& queries, Index i, float* bound) const;
+  // reuse's k = 3 test for 4 queries at once: for lane l (query i + l), whether it has a full tracked set (bit l
+  // of full) and then fails the test (bit l of fails; bound[l] as may_skip_three sets it), its members' new
+  // squared distances d[l] and outsider_min[l] as reuse computes them.
+  struct Three4 {
+    unsigned full = 0, fails = 0;
+    float bound[4], d[4][4], outsider_min[4];
+  };
+  void test_three4(const Matrix3Xf& queries, Index i, Three4& out) const;
 
   const KdTree& tree_;
   int k_, kk_;        // matches kept; neighbours tracked (k + 1 when the tree has them)
