@@ -228,7 +228,7 @@ void TrackedKnn::test_three4(const Matrix3Xf& queries, Index i, Three4& out) con
   // std::max(a, b) is _mm_max_ps(b, a) and std::min(a, b) is _mm_min_ps(b, a), NaN included.
   const __m128 hi01 = _mm_max_ps(d[1], d[0]), lo01 = _mm_min_ps(d[1], d[0]);
   const __m128 hi23 = _mm_max_ps(d[3], d[2]), lo23 = _mm_min_ps(d[3], d[2]);
-  const __m128 far = _mm_max_ps(hi23, hi01);
+  const __m128 far = _mm_max_ps(hi23, hi01);  // its KdTree::bound_covering, lane by lane:
   _mm_storeu_ps(out.bound, _mm_add_ps(_mm_mul_ps(far, _mm_set1_ps(1 + 1e-5f)), _mm_set1_ps(std::numeric_limits<float>::min())));
   const __m128 kth = _mm_sqrt_ps(_mm_max_ps(_mm_max_ps(lo23, lo01), _mm_min_ps(hi23, hi01)));
   const __m128 margin = _mm_mul_ps(_mm_set1_ps(1e-5f), _mm_add_ps(_mm_set1_ps(1.f), kth));

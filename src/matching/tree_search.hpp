@@ -481,6 +481,16 @@ void k_best(int k, int* ids, float* d2, float bound, const int* original, Search
 }
 
 #if defined(__SSE2__)
+// Lane l of packet p searches from query q (x, y, z) into `result`, bounded by `bound` (0: idle lane).
+template <class R>
+void set_lane(Walker::Packet<R>& p, int l, const float* q, R& result, int k, float bound) {
+  for (int d = 0; d < 3; ++d) p.q[d][l] = q[d];
+  p.query[l] = q;
+  result.reset(k, bound);
+  p.result[l] = &result;
+  p.worst[l] = result.worstDist();
+}
+
 // knn_packet's search with result type R.
 template <class R>
 void packet_with(const TreeView& tree, int count, const float* const* queries, int k, int* const* ids,
@@ -488,14 +498,8 @@ void packet_with(const TreeView& tree, int count, const float* const* queries, i
   const Walker w(tree);
   Walker::Packet<R> p;
   R results[Walker::Packet<R>::kLanes];
-  for (int l = 0; l < Walker::Packet<R>::kLanes; ++l) {
-    const int src = l < count ? l : 0;  // idle lanes: a copy of lane 0, never active
-    for (int d = 0; d < 3; ++d) p.q[d][l] = queries[src][d];
-    p.query[l] = queries[src];
-    results[l].reset(k, l < count ? max_dist2[l] : 0.f);
-    p.result[l] = &results[l];
-    p.worst[l] = results[l].worstDist();
-  }
+  for (int l = 0; l < Walker::Packet<R>::kLanes; ++l)  // idle lanes: a copy of lane 0, never active
+    set_lane(p, l, queries[l < count ? l : 0], results[l], k, l < count ? max_dist2[l] : 0.f);
   w.search_packet(p, count);
   for (int l = 0; l < count; ++l) {
     p.result[l]->copy_to(ids[l], dists2[l], w.original);
@@ -557,11 +561,7 @@ void all_with(const TreeView& tree, int k, int* ids, float* dists2, float max_di
         }
         bound = seeds > 0 ? bound_from(w, last[nearest], k, q[l], max_dist2) : max_dist2;
       }
-      for (int d = 0; d < 3; ++d) p.q[d][l] = q[l][d];
-      p.query[l] = q[l];
-      res[l].reset(k, bound);
-      p.result[l] = &res[l];
-      p.worst[l] = res[l].worstDist();
+      set_lane(p, l, q[l], res[l], k, bound);
     }
     w.search_packet(p, count);
     for (int l = 0; l < count; ++l) {
