@@ -45,7 +45,7 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-// A table row: a library's method, grouped by family with robicp first.
+// A table row: a library's method, grouped by family with robicp's rows first.
 struct Slot {
   int library;  // 0 robicp, 1.. peers
   size_t method;
@@ -54,12 +54,14 @@ struct Slot {
 std::vector<Slot> slots(const peers::RobicpRunner& r, const std::vector<std::unique_ptr<peers::Peer>>& ps,
                         std::vector<peers::Method>& methods) {
   std::vector<Slot> out;
-  for (size_t i = 0; i < r.methods().size(); ++i) {
+  const std::vector<peers::Method>& own = r.methods();
+  for (size_t i = 0; i < own.size(); ++i) {
     out.push_back({0, i});
-    methods.push_back(r.methods()[i]);
+    methods.push_back(own[i]);
+    if (i + 1 < own.size() && own[i + 1].family == own[i].family) continue;  // the family's last robicp row
     for (size_t p = 0; p < ps.size(); ++p)
       for (size_t j = 0; j < ps[p]->methods().size(); ++j)
-        if (ps[p]->methods()[j].family == r.methods()[i].family) {
+        if (ps[p]->methods()[j].family == own[i].family) {
           out.push_back({static_cast<int>(p) + 1, j});
           methods.push_back(ps[p]->methods()[j]);
         }
@@ -75,7 +77,7 @@ int main(int argc, char** argv) try {
   const Options o = parse(argc, argv);
   peers::PeerSettings settings;
   settings.max_correspondence = o.max_correspondence;
-  peers::RobicpRunner robicp;
+  peers::RobicpRunner robicp(settings);
   std::vector<std::unique_ptr<peers::Peer>> peer_list;
   peer_list.push_back(peers::make_open3d_peer(settings));
   peer_list.push_back(peers::make_pcl_peer(settings));
@@ -114,7 +116,7 @@ int main(int argc, char** argv) try {
                         sl.library == 0 ? filter_seconds : 0.0};
         records.push_back(r);
         raw << pair.type << ",\"" << pair.name << "\"," << s << ",\"" << methods[row].family << "\","
-            << methods[row].library << "," << r.dt << "," << r.dtheta << "," << r.seconds << ","
+            << peers::label(methods[row]) << "," << r.dt << "," << r.dtheta << "," << r.seconds << ","
             << r.filter_seconds << "\n";
       }
     }

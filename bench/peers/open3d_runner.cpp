@@ -84,10 +84,12 @@ class Open3dPeer : public Peer {
   }
 
   std::vector<std::string> unmatched() const override {
-    return {"open3d: 1 nearest neighbour per point (robicp: 3); matches beyond the max corr distance dropped",
+    return {"open3d: 1 nearest neighbour per point, matches beyond the max corr distance dropped (robicp matched: "
+            "the same; paper: 3 neighbours, no gate)",
             "open3d: stops on relative change of fitness and RMSE < 1e-6 (defaults), not 1 mm / 1 mrad",
             "open3d: kernels use a fixed scale k (no MAD scale); Huber/GM/Tukey k = 0.1 (tutorial value)",
-            "open3d: kernels weigh point-to-plane residuals (robicp's weigh point-to-point distances)",
+            "open3d: kernels weigh point-to-plane residuals (robicp matched: the same; paper: point-to-point "
+            "distances)",
             "open3d: the reference kd-tree is rebuilt inside every RegistrationICP call (API)"};
   }
 

@@ -115,7 +115,8 @@ class PclPeer : public Peer {
   }
 
   std::vector<std::string> unmatched() const override {
-    return {"pcl: 1 nearest neighbour per point (robicp: 3); matches beyond the max corr distance dropped",
+    return {"pcl: 1 nearest neighbour per point, matches beyond the max corr distance dropped (robicp matched: "
+            "the same; paper: 3 neighbours, no gate)",
             "pcl: stops when one step is < 1 mm and < 1 mrad (robicp averages 3 steps), or relative MSE "
             "change < 1e-5 (PCL default)",
             "pcl: float registration (Matrix4f); point-to-plane LLS (small-angle linearisation)",

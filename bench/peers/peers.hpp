@@ -9,12 +9,17 @@
 
 namespace peers {
 
+// robicp's two rows per family: the paper's pipeline, and the pipeline matched to the peers.
+enum class Variant { Peer, Paper, Matched };
+
 // One registration method: a library with one outlier treatment, grouped by the paper's filter family.
 struct Method {
   std::string family;    // "L2", "Cauchy", "Trim", ...: rows of one family are compared with each other
   std::string library;   // "robicp", "open3d", "pcl"
   std::string settings;  // what it is exactly, e.g. "CauchyLoss k=0.20, max corr 1.5 m"
+  Variant variant = Variant::Peer;
 };
+const char* label(const Method& m);  // "robicp paper", "robicp matched", "open3d", "pcl"
 
 struct Outcome {
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();  // reading -> reference
@@ -45,10 +50,15 @@ class Peer {
 std::unique_ptr<Peer> make_open3d_peer(const PeerSettings& settings);
 std::unique_ptr<Peer> make_pcl_peer(const PeerSettings& settings);
 
-// robicp: the paper's pipeline (default_pipeline) with each outlier filter of Table III.
+// robicp, two methods per family, paper then matched:
+//  - paper: the paper's pipeline (default_pipeline: knn 3, no distance gate) with the Table III filter;
+//  - matched: the same filters, minimizer and checkers with the peers' choices where robicp offers them:
+//    1 neighbour, the peers' max correspondence distance (KDTreeMatcher maxDist), and M-estimators
+//    weighing point-to-plane residuals (distanceType point2plane) as Open3D's kernels do.
+// The matched row is the like-for-like one: the speed and accuracy targets compare peers with it.
 class RobicpRunner {
  public:
-  RobicpRunner();
+  explicit RobicpRunner(const PeerSettings& settings);
   ~RobicpRunner();
   const std::vector<Method>& methods() const { return methods_; }
   // Runs the reference filters once; returns the filtered reference points (reference frame) for the peers.

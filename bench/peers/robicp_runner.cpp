@@ -1,6 +1,8 @@
-// robicp with the paper's pipeline (Table II) and each outlier filter at its Table III "All" parameter,
-// built exactly as study/src/runner.cpp make_icps does.
+// robicp in two variants per filter family: the paper's pipeline (Table II) with the filter at its Table III
+// "All" parameter, built exactly as study/src/runner.cpp make_icps does; and the same pipeline matched to
+// what the peers do, wherever robicp has the option (see RobicpRunner in peers.hpp).
 #include <chrono>
+#include <cstdio>
 
 #include "peers.hpp"
 #include "robicp/outliers/paper_filters.hpp"
@@ -11,7 +13,7 @@ namespace peers {
 using robicp::Icp;
 
 struct RobicpRunner::Impl {
-  std::vector<std::unique_ptr<Icp>> icps;  // one per method, same pipeline apart from the outlier filter
+  std::vector<std::unique_ptr<Icp>> icps;  // one per method, same filters and minimizer apart from the outliers
   std::shared_ptr<const robicp::Reference> reference;
 };
 
@@ -29,18 +31,39 @@ const PaperChoice kChoices[] = {
     {"Max. Dist.", "Max. Dist.", 0.40}, {"Trim", "Trim", 0.68}, {"Var. Trim.", "Var. Trim.", 1.91},
     {"Median", "Median", 1.0},
 };
+
+std::string describe(const robicp::PaperFilter& f, const char* name) {
+  std::string s = name;
+  if (!f.parameter.empty()) s += " " + f.parameter + "=" + f.params.at(f.parameter);
+  return s;
+}
 }  // namespace
 
-RobicpRunner::RobicpRunner() : impl_(std::make_unique<Impl>()) {
-  const robicp::Pipeline base = robicp::default_pipeline();
+RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_unique<Impl>()) {
+  const robicp::Pipeline paper = robicp::default_pipeline();
+  robicp::Pipeline matched = paper;
+  matched.matcher.knn = 1;  // the peers' one nearest neighbour
+  matched.matcher.max_dist = static_cast<float>(settings.max_correspondence);
+  char gate[48];
+  std::snprintf(gate, sizeof gate, "knn 1, maxDist %.2f m", settings.max_correspondence);
+
   for (const PaperChoice& c : kChoices) {
-    const robicp::PaperFilter f = robicp::paper_filter(c.name, c.parameter);
-    robicp::Pipeline p = base;
+    robicp::PaperFilter f = robicp::paper_filter(c.name, c.parameter);
+    robicp::Pipeline p = paper;
     p.outlier_filters = {robicp::registries().outlier_filters.create(f.module, f.params)};
     impl_->icps.push_back(std::make_unique<Icp>(std::move(p)));
-    std::string settings = c.name;
-    if (!f.parameter.empty()) settings += " " + f.parameter + "=" + f.params.at(f.parameter);
-    methods_.push_back({c.family, "robicp", settings + ", knn 3, point-to-plane"});
+    methods_.push_back({c.family, "robicp", describe(f, c.name) + ", knn 3, point-to-plane", Variant::Paper});
+
+    // Open3D's kernels weigh point-to-plane residuals; PCL's rejectors (and robicp's hard filters) use
+    // point-to-point distances either way.
+    const bool robust = f.module == "RobustOutlierFilter";
+    if (robust) f.params["distanceType"] = "point2plane";
+    p = matched;
+    p.outlier_filters = {robicp::registries().outlier_filters.create(f.module, f.params)};
+    impl_->icps.push_back(std::make_unique<Icp>(std::move(p)));
+    methods_.push_back({c.family, "robicp",
+                        describe(f, c.name) + (robust ? " point2plane, " : ", ") + gate + ", point-to-plane",
+                        Variant::Matched});
   }
 }
 

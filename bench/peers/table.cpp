@@ -31,7 +31,7 @@ Row summarise_one(const Method& m, const std::vector<Record>& mine) {
   }
   Row row{m, quantile(t, 0.5), quantile(t, 0.9), quantile(r, 0.5), quantile(r, 0.9),
           mine.empty() ? NAN : static_cast<double>(failures) / static_cast<double>(mine.size()),
-          quantile(ms, 0.5), quantile(msf, 0.5), 0, 0, mine.size()};
+          quantile(ms, 0.5), quantile(msf, 0.5), 0, 0, 0, mine.size()};
   return row;
 }
 
@@ -50,29 +50,42 @@ std::vector<Row> summarise(const std::vector<Method>& methods, const std::vector
       if (r.row == i) mine.push_back(r);
     rows.push_back(summarise_one(methods[i], mine));
   }
-  for (Row& row : rows)  // ratios against robicp's row of the same family
-    for (const Row& base : rows)
-      if (row.method.library != "robicp" && base.method.library == "robicp" &&
-          base.method.family == row.method.family) {
+  for (Row& row : rows)  // ratios against robicp's rows of the same family
+    for (const Row& base : rows) {
+      if (row.method.variant != Variant::Peer || base.method.family != row.method.family) continue;
+      if (base.method.variant == Variant::Matched) {
         row.ratio = row.ms / base.ms;
         row.ratio_with_filter = row.ms / base.ms_with_filter;
+      } else if (base.method.variant == Variant::Paper) {
+        row.ratio_paper = row.ms / base.ms;
       }
+    }
   return rows;
+}
+
+const char* label(const Method& m) {
+  switch (m.variant) {
+    case Variant::Paper: return "robicp paper";
+    case Variant::Matched: return "robicp matched";
+    case Variant::Peer: break;
+  }
+  return m.library.c_str();
 }
 
 std::string markdown(const std::string& title, const std::vector<Row>& rows) {
   std::string out = "### " + title + "\n\n";
   out += "| family | library | settings | n | t med (mm) | t p90 (mm) | r med (deg) | r p90 (deg) | fail % "
-         "| ms med | ms med +filter | x robicp | x robicp+filter |\n";
-  out += "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+         "| ms med | ms med +filter | x matched | x matched+filter | x paper |\n";
+  out += "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
   char buf[512];
   for (const Row& r : rows) {
-    const bool base = r.method.library == "robicp";
-    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %zu | %.1f | %.1f | %.2f | %.2f | %.1f | %.1f | %s | %s | %s |\n",
-                  r.method.family.c_str(), r.method.library.c_str(), r.method.settings.c_str(), r.n, r.t_median,
-                  r.t_p90, r.r_median, r.r_p90, 100 * r.failure_rate, r.ms,
-                  base ? num(r.ms_with_filter, "%.1f").c_str() : "-", base ? "1" : num(r.ratio, "%.2f").c_str(),
-                  base ? "1" : num(r.ratio_with_filter, "%.2f").c_str());
+    const bool base = r.method.variant != Variant::Peer;
+    std::snprintf(buf, sizeof buf,
+                  "| %s | %s | %s | %zu | %.1f | %.1f | %.2f | %.2f | %.1f | %.1f | %s | %s | %s | %s |\n",
+                  r.method.family.c_str(), label(r.method), r.method.settings.c_str(), r.n, r.t_median, r.t_p90,
+                  r.r_median, r.r_p90, 100 * r.failure_rate, r.ms, base ? num(r.ms_with_filter, "%.1f").c_str() : "-",
+                  base ? "-" : num(r.ratio, "%.2f").c_str(), base ? "-" : num(r.ratio_with_filter, "%.2f").c_str(),
+                  base ? "-" : num(r.ratio_paper, "%.2f").c_str());
     out += buf;
   }
   return out;
@@ -80,13 +93,13 @@ std::string markdown(const std::string& title, const std::vector<Row>& rows) {
 
 std::string csv(const std::vector<Row>& rows) {
   std::string out = "family,library,settings,n,t_median_mm,t_p90_mm,r_median_deg,r_p90_deg,failure_rate,"
-                    "ms_median,ms_median_with_robicp_filter,ratio_to_robicp,ratio_to_robicp_with_filter\n";
+                    "ms_median,ms_median_with_robicp_filter,ratio_to_matched,ratio_to_matched_with_filter,ratio_to_paper\n";
   char buf[512];
   for (const Row& r : rows) {
-    std::snprintf(buf, sizeof buf, "%s,%s,\"%s\",%zu,%.3f,%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f\n",
-                  r.method.family.c_str(), r.method.library.c_str(), r.method.settings.c_str(), r.n, r.t_median,
-                  r.t_p90, r.r_median, r.r_p90, r.failure_rate, r.ms,
-                  r.method.library == "robicp" ? r.ms_with_filter : r.ms, r.ratio, r.ratio_with_filter);
+    std::snprintf(buf, sizeof buf, "%s,%s,\"%s\",%zu,%.3f,%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f,%.4f\n",
+                  r.method.family.c_str(), label(r.method), r.method.settings.c_str(), r.n, r.t_median, r.t_p90,
+                  r.r_median, r.r_p90, r.failure_rate, r.ms, r.method.variant != Variant::Peer ? r.ms_with_filter : r.ms,
+                  r.ratio, r.ratio_with_filter, r.ratio_paper);
     out += buf;
   }
   return out;

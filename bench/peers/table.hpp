@@ -19,7 +19,9 @@ struct Row {
   double t_median = 0, t_p90 = 0, r_median = 0, r_p90 = 0;  // mm, degrees
   double failure_rate = 0;                                  // error > 0.5 m or > 10 degrees
   double ms = 0, ms_with_filter = 0;                        // medians
-  double ratio = 0, ratio_with_filter = 0;                  // this / robicp (same family), 0 for robicp
+  // Peer rows: this / robicp matched (same family), / robicp matched with its reading filters, / robicp
+  // paper; 0 for robicp's rows.
+  double ratio = 0, ratio_with_filter = 0, ratio_paper = 0;
   size_t n = 0;
 };
 
