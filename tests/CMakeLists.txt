@@ -35,6 +35,7 @@ foreach(src ${ROBICP_TESTS})
       add_dependencies(${name} robicp_cli)
     endif()
   endif()
-  target_compile_definitions(${name} PRIVATE ROBICP_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+  target_compile_definitions(${name} PRIVATE ROBICP_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
+                                             ROBICP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()

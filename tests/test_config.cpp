@@ -1,6 +1,9 @@
 // YAML configs with libpointmatcher's names: valid ones build, broken ones name what is wrong and what is valid.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "robicp/pipeline/config.hpp"
 
 using namespace robicp;
@@ -29,6 +32,30 @@ TEST(Config, DefaultIsThePapersTableII) {
   EXPECT_EQ(p.outlier_filters[0]->name(), "RobustOutlierFilter");
   EXPECT_EQ(p.minimizer->name(), "PointToPlaneErrorMinimizer");
   EXPECT_EQ(p.checkers.size(), 2u);
+}
+
+// README's YAML blocks are configs a user will paste: the full one parses as is, a partial one with the
+// default's other sections.
+TEST(Config, ReadmeYamlBlocksParse) {
+  std::ifstream in(std::string(ROBICP_SOURCE_DIR) + "/README.md");
+  ASSERT_TRUE(in) << "README.md not found";
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string readme = text.str();
+  int blocks = 0;
+  for (size_t at = readme.find("```yaml\n"); at != std::string::npos; at = readme.find("```yaml\n", at)) {
+    at += 8;
+    const size_t end = readme.find("```", at);
+    ASSERT_NE(end, std::string::npos);
+    std::string yaml = readme.substr(at, end - at);
+    if (!contains(yaml, "errorMinimizer")) {  // a partial block: the default with these sections replaced
+      const std::string base = default_config_yaml();
+      yaml = base.substr(0, base.find("matcher:")) + yaml + base.substr(base.find("errorMinimizer:"));
+    }
+    EXPECT_EQ(config_error(yaml), "") << "README block " << blocks << ":\n" << yaml;
+    ++blocks;
+  }
+  EXPECT_GE(blocks, 2);
 }
 
 TEST(Config, LibpointmatcherConfigRunsUnchanged) {

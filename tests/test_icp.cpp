@@ -13,7 +13,7 @@ using namespace robicp::test;
 
 namespace {
 // Point-to-plane ICP on clouds that already carry normals, with one outlier filter.
-Pipeline synthetic_pipeline(const std::string& outlier_filter) {
+Pipeline synthetic_pipeline(const std::string& outlier_filter, int max_iterations = 100) {
   return parse_pipeline(R"(
 matcher: {KDTreeMatcher: {knn: 1}}
 outlierFilters:
@@ -21,7 +21,7 @@ outlierFilters:
 errorMinimizer: PointToPlaneErrorMinimizer
 transformationCheckers:
   - DifferentialTransformationChecker: {minDiffRotErr: 0.00001, minDiffTransErr: 0.00001, smoothLength: 2}
-  - CounterTransformationChecker: {maxIterationCount: 100}
+  - CounterTransformationChecker: {maxIterationCount: )" + std::to_string(max_iterations) + R"(}
 )",
                         "<test>");
 }
@@ -113,6 +113,31 @@ TEST(Icp, ResultReportsStagesAndIterations) {
   EXPECT_GT(r.times.matching, 0);
   EXPECT_GE(r.times.total, r.times.matching + r.times.minimization);
   EXPECT_GT(r.inlier_ratio, 0.5);
+}
+
+// coarseToFine runs exactly as scaleDistance point2point up to the first convergence, then goes on with the
+// residuals' scale, within the same iteration cap; at the cap it stops as the coarse run did.
+TEST(Icp, CoarseToFineScaleRefinesAfterTheFirstConvergence) {
+  const OutlierPair p = make_outlier_pair(7);
+  const std::string filter = "RobustOutlierFilter: {robustFct: gm, tuning: 4.52, distanceType: point2plane, scaleDistance: ";
+  const Result coarse = Icp(synthetic_pipeline(filter + "point2point}"))(p.reading, p.reference);
+  ASSERT_EQ(coarse.status, Status::Converged) << coarse.message;
+  EXPECT_EQ(coarse.refined_at, 0);
+
+  const Result fine = Icp(synthetic_pipeline(filter + "coarseToFine}"))(p.reading, p.reference);
+  ASSERT_EQ(fine.status, Status::Converged) << fine.message;
+  EXPECT_EQ(fine.refined_at, coarse.iterations);
+  EXPECT_GT(fine.iterations, coarse.iterations + 1);  // the convergence test started over (smoothLength 2)
+  EXPECT_LT(translation_error(p.truth, fine.transform), 0.01);
+  EXPECT_LT(rotation_error(p.truth, fine.transform), 0.002);
+
+  const Result capped = Icp(synthetic_pipeline(filter + "coarseToFine}", coarse.iterations))(p.reading, p.reference);
+  EXPECT_EQ(capped.iterations, coarse.iterations);
+  EXPECT_EQ(capped.refined_at, 0);
+  EXPECT_TRUE(capped.transform.matrix() == coarse.transform.matrix());
+  const Result one_more = Icp(synthetic_pipeline(filter + "coarseToFine}", coarse.iterations + 1))(p.reading, p.reference);
+  EXPECT_EQ(one_more.iterations, coarse.iterations + 1);
+  EXPECT_EQ(one_more.status, Status::MaxIterations);
 }
 
 TEST(Icp, SameSeedSameResult) {

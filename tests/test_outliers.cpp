@@ -529,6 +529,56 @@ TEST(Robust, DistanceTypeParameter) {
   EXPECT_EQ(create("TrimmedDistOutlierFilter", {})->distance_type(), DistanceType::PointToPoint);
 }
 
+// Residuals d = {1, 2, 3, 4, 10} (MAD scale sqrt 7), point-to-point distances p = 2 d (scale 2 sqrt 7).
+TEST(Robust, ScaleDistanceChoosesWhatTheScaleComesFrom) {
+  const Eigen::ArrayXf d = array({1, 2, 3, 4, 10});
+  const Eigen::ArrayXf p = 2 * d;
+  struct Case {
+    const char* scale_distance;
+    bool refined;
+    double expected_scale;
+  };
+  const double s = std::sqrt(7.0);
+  for (const Case c : {Case{"weighed", false, s}, Case{"point2point", false, 2 * s}, Case{"point2point", true, 2 * s},
+                       Case{"coarseToFine", false, 2 * s}, Case{"coarseToFine", true, s}}) {
+    const auto f = create("RobustOutlierFilter", {{"robustFct", "cauchy"}, {"tuning", "0.8"},
+                                                  {"distanceType", "point2plane"},
+                                                  {"scaleDistance", c.scale_distance}});
+    OutlierState state;
+    state.point_to_point = &p;
+    state.refined = c.refined;
+    Eigen::ArrayXf w = Eigen::ArrayXf::Ones(5);
+    f->apply(d, state, w);
+    EXPECT_NEAR(state.scale, c.expected_scale, 1e-6) << c.scale_distance << " refined " << c.refined;
+    for (int i = 0; i < 5; ++i)  // the weights are of the residuals whatever the scale's source
+      EXPECT_NEAR(w[i], t_cauchy(d[i] / c.expected_scale, 0.8), 1e-6) << c.scale_distance << " " << i;
+  }
+}
+
+TEST(Robust, OnlyCoarseToFineWithResidualsAndAScaleRefines) {
+  const auto refines = [](std::map<std::string, std::string> params) {
+    return create("RobustOutlierFilter", params)->refines();
+  };
+  EXPECT_TRUE(refines({{"distanceType", "point2plane"}, {"scaleDistance", "coarseToFine"}}));
+  EXPECT_TRUE(refines({{"distanceType", "point2plane"}, {"scaleDistance", "coarseToFine"}, {"scaleEstimator", "berg"}}));
+  EXPECT_FALSE(refines({{"distanceType", "point2point"}, {"scaleDistance", "coarseToFine"}}));  // same distances
+  EXPECT_FALSE(refines({{"distanceType", "point2plane"}, {"scaleDistance", "coarseToFine"}, {"scaleEstimator", "none"}}));
+  EXPECT_FALSE(refines({{"distanceType", "point2plane"}, {"scaleDistance", "point2point"}}));
+  EXPECT_FALSE(refines({{"distanceType", "point2plane"}}));
+  EXPECT_FALSE(create("TrimmedDistOutlierFilter", {})->refines());
+}
+
+TEST(Robust, ScaleFromPointToPointNeedsThoseDistances) {
+  const auto f = create("RobustOutlierFilter", {{"distanceType", "point2plane"}, {"scaleDistance", "point2point"}});
+  const Eigen::ArrayXf d = array({1, 2, 3});
+  Eigen::ArrayXf w = Eigen::ArrayXf::Ones(3);
+  OutlierState state;  // no point_to_point given
+  EXPECT_THROW(f->apply(d, state, w), Error);
+  const Eigen::ArrayXf shorter = array({1, 2});
+  state.point_to_point = &shorter;
+  EXPECT_THROW(f->apply(d, state, w), Error);
+}
+
 TEST(Modules, ChainedFiltersMultiplyWeights) {
   const Eigen::ArrayXf d = random_errors(500, 11, 0, 2);
   const std::vector<std::pair<std::string, std::map<std::string, std::string>>> chain = {

@@ -144,12 +144,27 @@ double RobustOutlierFilter::update_scale(const Eigen::ArrayXf& errors, OutlierSt
   return state.scale = usable_scale(s);
 }
 
+bool RobustOutlierFilter::refines() const {
+  return config_.scale_distance == ScaleDistance::CoarseToFine && config_.distance == DistanceType::PointToPlane &&
+         config_.scale != ScaleEstimator::None;
+}
+
+const Eigen::ArrayXf& RobustOutlierFilter::scale_source(const Eigen::ArrayXf& errors, const OutlierState& state) const {
+  const bool wide = config_.distance == DistanceType::PointToPlane &&
+                    (config_.scale_distance == ScaleDistance::PointToPoint ||
+                     (config_.scale_distance == ScaleDistance::CoarseToFine && !state.refined));
+  if (!wide) return errors;
+  if (!state.point_to_point || state.point_to_point->size() != errors.size())
+    throw Error("RobustOutlierFilter: scaleDistance needs the point-to-point distances of the same matches");
+  return *state.point_to_point;
+}
+
 void RobustOutlierFilter::apply(const Eigen::ArrayXf& errors, OutlierState& state, Eigen::ArrayXf& weights) const {
   if (weights.size() != errors.size())
     throw Error("RobustOutlierFilter: " + std::to_string(weights.size()) + " weights for " +
                 std::to_string(errors.size()) + " errors");
   if (errors.size() == 0) return;
-  const double s = update_scale(errors, state);
+  const double s = update_scale(scale_source(errors, state), state);
   const double k = k_, a = config_.approximation;
   using R = RobustFunction;
   switch (config_.function) {
@@ -185,6 +200,10 @@ ModuleSpec RobustOutlierFilter::spec() {
                         100),
               choice_param("distanceType", "point2point", {"point2point", "point2plane"},
                            "error weighed: point-to-point |Tp - q| or point-to-plane |n.(Tp - q)|"),
+              choice_param("scaleDistance", "weighed", {"weighed", "point2point", "coarseToFine"},
+                           "with distanceType=point2plane, the scale comes from the weighed residuals, from the "
+                           "point-to-point distances (as libpointmatcher), or from those until the registration "
+                           "first converges, then from the residuals (coarseToFine)"),
               double_param("approximation", inf,
                            "matches with scaled error d/s >= this get weight 0 (inf: never)", 0, inf),
           }};
@@ -197,6 +216,10 @@ RobustConfig RobustOutlierFilter::config_from(const Params& p) {
   c.scale = parse_scale_estimator(p.get_string("scaleEstimator"));
   c.nb_iteration_for_scale = static_cast<int>(p.get_int("nbIterationForScale"));
   c.distance = p.get_string("distanceType") == "point2plane" ? DistanceType::PointToPlane : DistanceType::PointToPoint;
+  const std::string sd = p.get_string("scaleDistance");
+  c.scale_distance = sd == "point2point"    ? ScaleDistance::PointToPoint
+                     : sd == "coarseToFine" ? ScaleDistance::CoarseToFine
+                                            : ScaleDistance::Weighed;
   c.approximation = p.get_double("approximation");
   return c;
 }

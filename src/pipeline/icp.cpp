@@ -98,15 +98,18 @@ WeightSummary summarize(const Eigen::ArrayXf& w) {
   return s;
 }
 
+// `capped`: some checker said MaxIterations or Failed (a Converged of the same iteration outranks it).
 CheckStatus run_checkers(const std::vector<std::shared_ptr<const TransformationChecker>>& checkers,
                          const Eigen::Isometry3d& prev, const Eigen::Isometry3d& cur, Workspace& ws,
-                         std::string& message) {
+                         std::string& message, bool& capped) {
   CheckStatus out = CheckStatus::Continue;
+  capped = false;
   for (size_t c = 0; c < checkers.size(); ++c) {
     CheckerState& st = ws.checker_states[c];
     ++st.iteration;
     const CheckStatus s = checkers[c]->check(prev, cur, st);
     if (s == CheckStatus::Continue) continue;
+    capped |= s != CheckStatus::Converged;
     // Failed beats Converged beats MaxIterations.
     const auto rank = [](CheckStatus x) { return x == CheckStatus::Failed ? 3 : x == CheckStatus::Converged ? 2 : 1; };
     if (out == CheckStatus::Continue || rank(s) > rank(out)) {
@@ -115,6 +118,22 @@ CheckStatus run_checkers(const std::vector<std::shared_ptr<const TransformationC
     }
   }
   return out;
+}
+
+// Coarse-to-fine filters switch once, at the first convergence; the convergence test then starts over
+// (the iteration counts go on). Returns whether any filter switched.
+bool refine_filters(const std::vector<std::shared_ptr<const OutlierFilter>>& filters, Workspace& ws) {
+  bool any = false;
+  for (size_t f = 0; f < filters.size(); ++f) {
+    OutlierState& st = ws.outlier_states[f];
+    if (!filters[f]->refines() || st.refined) continue;
+    st.refined = true;
+    st.scale = std::numeric_limits<double>::quiet_NaN();  // estimated afresh from the residuals
+    any = true;
+  }
+  if (any)
+    for (CheckerState& c : ws.checker_states) c.deltas.clear();
+  return any;
 }
 }  // namespace
 
@@ -275,6 +294,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
       const auto& filter = *pipeline_.outlier_filters[f];
       const bool plane = filter.distance_type() == DistanceType::PointToPlane;
       ws.outlier_states[f].iteration = it;
+      ws.outlier_states[f].point_to_point = &ws.p2p;
       filter.apply(plane ? ws.p2plane : ws.p2p, ws.outlier_states[f], ws.weights);
     }
     // Robust filters floor rejected weights at FLT_MIN, as libpointmatcher does, so that a filter rejecting
@@ -309,7 +329,8 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     T = step.delta * T;
     r.iterations = it + 1;
     std::string why;
-    const CheckStatus s = run_checkers(pipeline_.checkers, previous, T, ws, why);
+    bool capped = false;
+    const CheckStatus s = run_checkers(pipeline_.checkers, previous, T, ws, why, capped);
     r.times.checking += since(t0);
     if (!T.matrix().allFinite()) {
       r.status = Status::Failed;
@@ -318,6 +339,10 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
       break;
     }
     if (s == CheckStatus::Continue) continue;
+    if (s == CheckStatus::Converged && !capped && refine_filters(pipeline_.outlier_filters, ws)) {
+      r.refined_at = it + 1;
+      continue;
+    }
     r.status = s == CheckStatus::Converged ? Status::Converged
                : s == CheckStatus::Failed  ? Status::Failed
                                            : Status::MaxIterations;

@@ -17,6 +17,8 @@ struct OutlierState {
   int iteration = 0;                                       // 0 on the first ICP iteration
   double scale = std::numeric_limits<double>::quiet_NaN(); // e.g. Berg's s, carried across iterations
   std::vector<float> scratch;                              // reusable buffer (medians), avoids allocations
+  const Eigen::ArrayXf* point_to_point = nullptr;          // this iteration's |Tp - q|, same order as the errors
+  bool refined = false;                                    // set once the registration first converged (refines())
 };
 
 class OutlierFilter {
@@ -28,6 +30,9 @@ class OutlierFilter {
   // Multiplies `weights` (one per error, same size) by this filter's weights; chained filters multiply.
   // `errors` are non-negative distances of the valid matches of this iteration.
   virtual void apply(const Eigen::ArrayXf& errors, OutlierState& state, Eigen::ArrayXf& weights) const = 0;
+  // True if the filter changes once the registration converges (coarse to fine): ICP then sets
+  // state.refined and goes on, within the same iteration cap, instead of stopping.
+  virtual bool refines() const { return false; }
 };
 
 // Adds every outlier filter module (RobustOutlierFilter, TrimmedDistOutlierFilter, ...) to the registry.

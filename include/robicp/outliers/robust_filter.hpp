@@ -8,6 +8,10 @@
 //   nbIterationForScale  the scale is re-estimated on the first n iterations only, then kept;
 //                        0 = every iteration                                                      [0]
 //   distanceType         point2point | point2plane: which error the pipeline passes               [point2point]
+//   scaleDistance        which distances the scale is estimated from, with distanceType point2plane:    [weighed]
+//                        weighed (the point-to-plane residuals), point2point (|Tp - q|, libpointmatcher's
+//                        choice), coarseToFine (point2point until the registration first converges, then
+//                        weighed: the wide scale's basin, then the residuals' accuracy; same iteration cap)
 //   approximation        matches with scaled error e = d/s >= approximation get weight 0          [inf]
 //
 // Weights: w_m = max(w(d_m / s, k), FLT_MIN), then 0 where d_m / s >= approximation. The floor follows
@@ -24,7 +28,7 @@
 //
 // Differences from libpointmatcher, all deliberate:
 //  - the scale is estimated from the distances the filter weighs (point-to-plane ones with point2plane);
-//    libpointmatcher always estimates it from the point-to-point distances;
+//    libpointmatcher always estimates it from the point-to-point distances (scaleDistance point2point);
 //  - L1 caps its weight (weights.hpp) where libpointmatcher gives +inf at d = 0;
 //  - the iteration count comes from OutlierState, reset per registration (libpointmatcher's filter counts
 //    iterations over its whole lifetime, so Berg's s carried over from one registration to the next).
@@ -37,6 +41,7 @@
 namespace robicp {
 
 enum class RobustFunction { L2, L1, Huber, Cauchy, GM, SC, Welsch, Tukey, Student };
+enum class ScaleDistance { Weighed, PointToPoint, CoarseToFine };
 
 // "cauchy" -> Cauchy, ... (libpointmatcher's names); throws ConfigError naming robustFct otherwise.
 RobustFunction parse_robust_function(const std::string& name);
@@ -60,6 +65,7 @@ struct RobustConfig {
   ScaleEstimator scale = ScaleEstimator::Mad;
   int nb_iteration_for_scale = 0;
   DistanceType distance = DistanceType::PointToPoint;
+  ScaleDistance scale_distance = ScaleDistance::Weighed;
   double approximation = std::numeric_limits<double>::infinity();
 };
 
@@ -70,6 +76,8 @@ class RobustOutlierFilter : public OutlierFilter {
   DistanceType distance_type() const override { return config_.distance; }
   // Updates state.scale (the s of this iteration), then multiplies weights.
   void apply(const Eigen::ArrayXf& errors, OutlierState& state, Eigen::ArrayXf& weights) const override;
+  // coarseToFine with point-to-plane residuals and an estimated scale (otherwise nothing would change).
+  bool refines() const override;
 
   const RobustConfig& config() const { return config_; }
   double k() const { return k_; }  // the k of w(e, k): tuning, or Berg's constant
@@ -77,6 +85,8 @@ class RobustOutlierFilter : public OutlierFilter {
   // nbIterationForScale iterations (all if 0) and kept after; Berg: 1.9 median(d) on iteration 0, then
   // s <- 0.85 (s - sigma*) + sigma*. Always >= kMinScale and finite.
   double update_scale(const Eigen::ArrayXf& errors, OutlierState& state) const;
+  // What the scale is estimated from this iteration: `errors`, or state.point_to_point (see scaleDistance).
+  const Eigen::ArrayXf& scale_source(const Eigen::ArrayXf& errors, const OutlierState& state) const;
 
   static ModuleSpec spec();
   static RobustConfig config_from(const Params& params);

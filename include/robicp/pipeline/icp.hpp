@@ -46,6 +46,7 @@ struct Result {
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();  // reading -> reference
   Status status = Status::Failed;
   int iterations = 0;
+  int refined_at = 0;       // iterations done when coarse-to-fine filters switched to fine (0: never)
   bool degenerate = false;  // the minimizer found an unobservable direction (plane, corridor)
   std::string message;      // why it stopped, failed, or what was degenerate
   double inlier_ratio = 0;  // matches with weight > 0 / matches, last iteration
