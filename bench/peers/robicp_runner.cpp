@@ -55,14 +55,18 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
     methods_.push_back({c.family, "robicp", describe(f, c.name) + ", knn 3, point-to-plane", Variant::Paper});
 
     // Open3D's kernels weigh point-to-plane residuals; PCL's rejectors (and robicp's hard filters) use
-    // point-to-point distances either way.
+    // point-to-point distances either way. The MAD scale comes from the point-to-point distances until the
+    // first convergence, then from the residuals (coarseToFine; no change for the fixed-scale L1 and Cauchy).
     const bool robust = f.module == "RobustOutlierFilter";
-    if (robust) f.params["distanceType"] = "point2plane";
+    if (robust) {
+      f.params["distanceType"] = "point2plane";
+      f.params["scaleDistance"] = "coarseToFine";
+    }
     p = matched;
     p.outlier_filters = {robicp::registries().outlier_filters.create(f.module, f.params)};
     impl_->icps.push_back(std::make_unique<Icp>(std::move(p)));
     methods_.push_back({c.family, "robicp",
-                        describe(f, c.name) + (robust ? " point2plane, " : ", ") + gate + ", point-to-plane",
+                        describe(f, c.name) + (robust ? " point2plane coarseToFine, " : ", ") + gate + ", point-to-plane",
                         Variant::Matched});
   }
 }
