@@ -33,6 +33,7 @@ int run(const RegisterOptions& o) {
   std::printf("transform (reading -> reference):\n%s", format_transform(r.transform).c_str());
   std::printf("status: %s after %d iterations%s%s\n", to_string(r.status), r.iterations,
               r.message.empty() ? "" : " (", r.message.empty() ? "" : (r.message + ")").c_str());
+  if (r.refined_at > 0) std::printf("coarse-to-fine scale refined after iteration %d\n", r.refined_at);
   if (r.degenerate) std::printf("WARNING: under-constrained problem: %s\n", r.message.c_str());
   std::printf("points after filters: reading %ld, reference %ld; inlier ratio %.3f\n",
               static_cast<long>(r.reading_points), static_cast<long>(r.reference_points), r.inlier_ratio);
