@@ -54,7 +54,8 @@ std::unique_ptr<Peer> make_pcl_peer(const PeerSettings& settings);
 //  - paper: the paper's pipeline (default_pipeline: knn 3, no distance gate) with the Table III filter;
 //  - matched: the same filters, minimizer and checkers with the peers' choices where robicp offers them:
 //    1 neighbour, the peers' max correspondence distance (KDTreeMatcher maxDist), and M-estimators
-//    weighing point-to-plane residuals (distanceType point2plane) as Open3D's kernels do.
+//    weighing point-to-plane residuals (distanceType point2plane) as Open3D's kernels do, their MAD scale
+//    coarse to fine (scaleDistance coarseToFine).
 // The matched row is the like-for-like one: the speed and accuracy targets compare peers with it.
 class RobicpRunner {
  public:

@@ -64,9 +64,10 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
     }
     p = matched;
     p.outlier_filters = {robicp::registries().outlier_filters.create(f.module, f.params)};
+    // The label says what runs: coarseToFine only where the filter refines (not L1 or fixed-scale Cauchy).
+    const char* weights = !robust ? ", " : p.outlier_filters[0]->refines() ? " point2plane coarseToFine, " : " point2plane, ";
     impl_->icps.push_back(std::make_unique<Icp>(std::move(p)));
-    methods_.push_back({c.family, "robicp",
-                        describe(f, c.name) + (robust ? " point2plane coarseToFine, " : ", ") + gate + ", point-to-plane",
+    methods_.push_back({c.family, "robicp", describe(f, c.name) + weights + gate + ", point-to-plane",
                         Variant::Matched});
   }
 }

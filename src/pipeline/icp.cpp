@@ -268,6 +268,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
   ws.reading_ids.reserve(n * k);
   ws.reference_ids.reserve(n * k);
   ws.outlier_states.assign(pipeline_.outlier_filters.size(), OutlierState{});
+  for (OutlierState& st : ws.outlier_states) st.point_to_point = &ws.p2p;  // the array, refilled per iteration
   ws.checker_states.assign(pipeline_.checkers.size(), CheckerState{});
   for (auto& s : ws.checker_states) s.initial = T;
 
@@ -294,7 +295,6 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
       const auto& filter = *pipeline_.outlier_filters[f];
       const bool plane = filter.distance_type() == DistanceType::PointToPlane;
       ws.outlier_states[f].iteration = it;
-      ws.outlier_states[f].point_to_point = &ws.p2p;
       filter.apply(plane ? ws.p2plane : ws.p2p, ws.outlier_states[f], ws.weights);
     }
     // Robust filters floor rejected weights at FLT_MIN, as libpointmatcher does, so that a filter rejecting
