@@ -111,7 +111,7 @@ int main(int argc, char** argv) try {
         const Slot& sl = table[row];
         const peers::Outcome out = sl.library == 0 ? robicp.align(sl.method, reading, initial)
                                                    : peer_list[sl.library - 1]->align(sl.method, reading.points, initial);
-        peers::Record r{row, robicp::translation_error(pair.truth, out.transform),
+        peers::Record r{row, p * static_cast<size_t>(o.starts) + static_cast<size_t>(s), robicp::translation_error(pair.truth, out.transform),
                         robicp::rotation_error(pair.truth, out.transform), out.seconds,
                         sl.library == 0 ? filter_seconds : 0.0};
         records.push_back(r);
