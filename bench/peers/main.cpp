@@ -24,6 +24,7 @@ struct Options {
   std::string out = "peers-out", data = ROBICP_DATA_DIR;
   std::uint64_t seed = 1;
   double max_correspondence = 1.5;
+  bool robicp_normals = false;  // the peers take robicp's reference normals instead of estimating their own
 };
 
 Options parse(int argc, char** argv) {
@@ -38,8 +39,12 @@ Options parse(int argc, char** argv) {
     else if (a == "--data") o.data = v;
     else if (a == "--seed") o.seed = std::strtoull(v, nullptr, 10);
     else if (a == "--max-corr") o.max_correspondence = std::atof(v);
+    else if (a == "--normals") {
+      if (std::string(v) != "own" && std::string(v) != "robicp") throw std::runtime_error("--normals: own or robicp");
+      o.robicp_normals = std::string(v) == "robicp";
+    }
     else throw std::runtime_error("unknown option " + a +
-                                  " (--starts N --pairs K --out DIR --data DIR --seed S --max-corr M)");
+                                  " (--starts N --pairs K --out DIR --data DIR --seed S --max-corr M --normals own|robicp)");
     ++i;
   }
   return o;
@@ -97,7 +102,7 @@ int main(int argc, char** argv) try {
     auto& records = by_type[pair.type];
     const std::uint64_t pseed = robicp::derive_seed(o.seed, 1000 + p);
     const robicp::Matrix3Xf ref = robicp.set_reference(pair.reference, robicp::derive_seed(pseed, 1));
-    for (auto& peer : peer_list) peer->set_reference(ref);
+    for (auto& peer : peer_list) peer->set_reference(ref, o.robicp_normals ? &robicp.reference_normals() : nullptr);
     std::fprintf(stderr, "%s %s: overlap %.2f, reference %ld points\n", pair.type.c_str(), pair.name.c_str(),
                  pair.overlap, static_cast<long>(ref.cols()));
     for (int s = 0; s < o.starts; ++s) {

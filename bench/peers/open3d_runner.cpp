@@ -56,9 +56,12 @@ class Open3dPeer : public Peer {
   }
   const std::vector<Method>& methods() const override { return methods_; }
 
-  void set_reference(const robicp::Matrix3Xf& reference) override {
+  void set_reference(const robicp::Matrix3Xf& reference, const robicp::Matrix3Xf* normals) override {
     target_ = to_open3d(reference);
-    target_.EstimateNormals(open3d::geometry::KDTreeSearchParamKNN(s_.normals_knn));
+    if (normals)
+      for (Eigen::Index i = 0; i < normals->cols(); ++i) target_.normals_.push_back(normals->col(i).cast<double>());
+    else
+      target_.EstimateNormals(open3d::geometry::KDTreeSearchParamKNN(s_.normals_knn));
     // RegistrationICP builds this tree again on every call: measured here to say how much of a call it is.
     const auto t0 = std::chrono::steady_clock::now();
     open3d::geometry::KDTreeFlann tree(target_);

@@ -34,6 +34,17 @@ Cloud::Ptr to_pcl(const robicp::Matrix3Xf& points) {
   return c;
 }
 
+// Reference points with the given normals.
+Cloud::Ptr with_normals(const robicp::Matrix3Xf& points, const robicp::Matrix3Xf& normals) {
+  Cloud::Ptr c(new Cloud);
+  c->resize(static_cast<size_t>(points.cols()));
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    (*c)[static_cast<size_t>(i)].getVector3fMap() = points.col(i);
+    (*c)[static_cast<size_t>(i)].getNormalVector3fMap() = normals.col(i);
+  }
+  return c;
+}
+
 // Reference points with their knn normals; points whose normal is undefined are dropped.
 Cloud::Ptr with_normals(const robicp::Matrix3Xf& points, int knn) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr xyz(new pcl::PointCloud<pcl::PointXYZ>);
@@ -89,8 +100,8 @@ class PclPeer : public Peer {
   }
   const std::vector<Method>& methods() const override { return methods_; }
 
-  void set_reference(const robicp::Matrix3Xf& reference) override {
-    target_ = with_normals(reference, s_.normals_knn);
+  void set_reference(const robicp::Matrix3Xf& reference, const robicp::Matrix3Xf* normals) override {
+    target_ = normals ? with_normals(reference, *normals) : with_normals(reference, s_.normals_knn);
     icp_.setInputTarget(target_);
     // The target tree is built here, once per pair, and reused by every align (not timed, like robicp's).
     pcl::search::KdTree<Point>::Ptr tree(new pcl::search::KdTree<Point>);

@@ -41,7 +41,8 @@ class Peer {
  public:
   virtual ~Peer() = default;
   virtual const std::vector<Method>& methods() const = 0;
-  virtual void set_reference(const robicp::Matrix3Xf& reference) = 0;
+  // `normals`: robicp's reference normals to use as they are; null: the peer estimates its own (knn normals_knn).
+  virtual void set_reference(const robicp::Matrix3Xf& reference, const robicp::Matrix3Xf* normals) = 0;
   virtual Outcome align(size_t method, const robicp::Matrix3Xf& reading, const Eigen::Isometry3d& initial) = 0;
   // What differs from robicp's pipeline, one line each (printed and written to the tables).
   virtual std::vector<std::string> unmatched() const = 0;
@@ -55,7 +56,8 @@ std::unique_ptr<Peer> make_pcl_peer(const PeerSettings& settings);
 //  - matched: the same filters, minimizer and checkers with the peers' choices where robicp offers them:
 //    1 neighbour, the peers' max correspondence distance (KDTreeMatcher maxDist), and M-estimators
 //    weighing point-to-plane residuals (distanceType point2plane) as Open3D's kernels do, their MAD scale
-//    coarse to fine (scaleDistance coarseToFine).
+//    coarse to fine (scaleDistance coarseToFine), and reference normals estimated on the points the peers get
+//    (SurfaceNormal again after MaxDensity, knn 20), as the peers estimate theirs.
 // The matched row is the like-for-like one: the speed and accuracy targets compare peers with it.
 class RobicpRunner {
  public:
@@ -64,6 +66,7 @@ class RobicpRunner {
   const std::vector<Method>& methods() const { return methods_; }
   // Runs the reference filters once; returns the filtered reference points (reference frame) for the peers.
   robicp::Matrix3Xf set_reference(const robicp::PointCloud& reference, std::uint64_t seed);
+  const robicp::Matrix3Xf& reference_normals() const;  // of the points set_reference returned
   // The reading filters (SurfaceNormal + MaxDensity + RandomSampling 0.75); `seconds` gets their time.
   robicp::PointCloud filter_reading(const robicp::PointCloud& reading, std::uint64_t seed, double* seconds) const;
   Outcome align(size_t method, const robicp::PointCloud& filtered_reading, const Eigen::Isometry3d& initial) const;

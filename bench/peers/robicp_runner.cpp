@@ -3,6 +3,7 @@
 // what the peers do, wherever robicp has the option (see RobicpRunner in peers.hpp).
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 
 #include "peers.hpp"
 #include "robicp/outliers/paper_filters.hpp"
@@ -14,7 +15,8 @@ using robicp::Icp;
 
 struct RobicpRunner::Impl {
   std::vector<std::unique_ptr<Icp>> icps;  // one per method, same filters and minimizer apart from the outliers
-  std::shared_ptr<const robicp::Reference> reference;
+  std::shared_ptr<const robicp::Reference> paper_reference, matched_reference;  // the same points
+  size_t matched_icp = 0;                                                        // an icp of a matched row
 };
 
 namespace {
@@ -44,6 +46,12 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
   robicp::Pipeline matched = paper;
   matched.matcher.knn = 1;  // the peers' one nearest neighbour
   matched.matcher.max_dist = static_cast<float>(settings.max_correspondence);
+  // The peers estimate normals on the points they are given (the reference after MaxDensity); the paper's
+  // normals come from the reference before it, a narrower neighbourhood where MaxDensity thinned. Estimated
+  // again on the kept points, with the same 20 neighbours, the normals are the peers' (the paired errors of
+  // the same algorithms differed systematically on the derived pairs before: docs/peers.md).
+  matched.reference_filters.push_back(robicp::registries().data_filters.create(
+      "SurfaceNormalDataPointsFilter", {{"knn", std::to_string(settings.normals_knn)}, {"keepNormals", "1"}}));
   char gate[48];
   std::snprintf(gate, sizeof gate, "knn 1, maxDist %.2f m", settings.max_correspondence);
 
@@ -66,6 +74,7 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
     p.outlier_filters = {robicp::registries().outlier_filters.create(f.module, f.params)};
     // The label says what runs: coarseToFine only where the filter refines (not L1 or fixed-scale Cauchy).
     const char* weights = !robust ? ", " : p.outlier_filters[0]->refines() ? " point2plane coarseToFine, " : " point2plane, ";
+    impl_->matched_icp = impl_->icps.size();
     impl_->icps.push_back(std::make_unique<Icp>(std::move(p)));
     methods_.push_back({c.family, "robicp", describe(f, c.name) + weights + gate + ", point-to-plane",
                         Variant::Matched});
@@ -75,10 +84,16 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
 RobicpRunner::~RobicpRunner() = default;
 
 robicp::Matrix3Xf RobicpRunner::set_reference(const robicp::PointCloud& reference, std::uint64_t seed) {
-  impl_->reference = impl_->icps[0]->prepare_reference(reference, seed);  // same reference filters for all
-  const robicp::Reference& r = *impl_->reference;
+  // Same filters and seed up to MaxDensity: the same points; the matched rows' normals estimated on them.
+  impl_->paper_reference = impl_->icps[0]->prepare_reference(reference, seed);
+  impl_->matched_reference = impl_->icps[impl_->matched_icp]->prepare_reference(reference, seed);
+  const robicp::Reference& r = *impl_->paper_reference;
+  if (!(r.cloud.points == impl_->matched_reference->cloud.points))
+    throw std::runtime_error("robicp paper and matched references differ in their points");
   return r.cloud.points.colwise() + r.origin.cast<float>();  // undo the centring
 }
+
+const robicp::Matrix3Xf& RobicpRunner::reference_normals() const { return impl_->matched_reference->cloud.normals; }
 
 robicp::PointCloud RobicpRunner::filter_reading(const robicp::PointCloud& reading, std::uint64_t seed,
                                                 double* seconds) const {
@@ -88,7 +103,9 @@ robicp::PointCloud RobicpRunner::filter_reading(const robicp::PointCloud& readin
 Outcome RobicpRunner::align(size_t method, const robicp::PointCloud& filtered_reading,
                             const Eigen::Isometry3d& initial) const {
   const auto t0 = std::chrono::steady_clock::now();
-  const robicp::Result r = impl_->icps.at(method)->align(filtered_reading, *impl_->reference, initial);
+  const bool matched = methods_.at(method).variant == Variant::Matched;
+  const robicp::Reference& ref = matched ? *impl_->matched_reference : *impl_->paper_reference;
+  const robicp::Result r = impl_->icps[method]->align(filtered_reading, ref, initial);
   const auto t1 = std::chrono::steady_clock::now();
   return {r.transform, std::chrono::duration<double>(t1 - t0).count()};
 }
