@@ -1,7 +1,8 @@
 // bench/peers: robicp, Open3D and PCL side by side on the same pairs, starts and clouds, on one thread.
 // For each pair: robicp's reference filters once (the peers get the filtered reference and compute their
-// own normals, knn 20); for each start: robicp's reading filters once (the peers get that filtered reading),
-// then every method from the same perturbed start, interleaved so load changes affect all alike.
+// own normals, knn 20, as robicp's matched rows do on the same points); for each start: robicp's reading
+// filters once (the peers get that filtered reading), then every method from the same perturbed start,
+// interleaved so load changes affect all alike.
 #include <omp.h>
 
 #include <chrono>
