@@ -36,12 +36,8 @@ Cloud::Ptr to_pcl(const robicp::Matrix3Xf& points) {
 
 // Reference points with the given normals.
 Cloud::Ptr with_normals(const robicp::Matrix3Xf& points, const robicp::Matrix3Xf& normals) {
-  Cloud::Ptr c(new Cloud);
-  c->resize(static_cast<size_t>(points.cols()));
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    (*c)[static_cast<size_t>(i)].getVector3fMap() = points.col(i);
-    (*c)[static_cast<size_t>(i)].getNormalVector3fMap() = normals.col(i);
-  }
+  Cloud::Ptr c = to_pcl(points);
+  for (Eigen::Index i = 0; i < points.cols(); ++i) (*c)[static_cast<size_t>(i)].getNormalVector3fMap() = normals.col(i);
   return c;
 }
 

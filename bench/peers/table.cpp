@@ -43,6 +43,18 @@ std::string num(double v, const char* format) {
   return buf;
 }
 
+constexpr double kTieMetres = 1e-4;  // paired errors closer than this are a tie
+
+// P(X >= k) for X ~ Binomial(n, 1/2): the sign test's one-sided p.
+double sign_test(size_t k, size_t n) {
+  double p = 0, term = std::pow(0.5, static_cast<double>(n));  // C(n, 0) / 2^n
+  for (size_t i = 0; i <= n; ++i) {
+    if (i >= k) p += term;
+    term *= static_cast<double>(n - i) / static_cast<double>(i + 1);
+  }
+  return std::min(p, 1.0);
+}
+
 // robicp matched (`base`) against a peer row on the starts both ran.
 void compare_paired(const std::vector<Record>& records, size_t base, Row& peer, size_t peer_row) {
   std::map<size_t, double> mine;
@@ -58,15 +70,6 @@ void compare_paired(const std::vector<Record>& records, size_t base, Row& peer, 
   peer.p_robicp_worse = sign_test(peer.robicp_worse, peer.robicp_worse + peer.robicp_better);
 }
 }  // namespace
-
-double sign_test(size_t k, size_t n) {
-  double p = 0, term = std::pow(0.5, static_cast<double>(n));  // C(n, 0) / 2^n
-  for (size_t i = 0; i <= n; ++i) {
-    if (i >= k) p += term;
-    term *= static_cast<double>(n - i) / static_cast<double>(i + 1);
-  }
-  return std::min(p, 1.0);
-}
 
 std::vector<Row> summarise(const std::vector<Method>& methods, const std::vector<Record>& records) {
   std::vector<Row> rows;

@@ -24,15 +24,11 @@ struct Row {
   // paper; 0 for robicp's rows.
   double ratio = 0, ratio_with_filter = 0, ratio_paper = 0;
   // Peer rows: robicp matched's translation error against this row's on the same starts (a tie: within
-  // kTieMetres), and the one-sided sign test's p that robicp is worse (small: robicp worse, not by chance).
+  // 0.1 mm), and the one-sided sign test's p that robicp is worse (small: robicp worse, not by chance).
   size_t robicp_better = 0, robicp_worse = 0, ties = 0;
   double p_robicp_worse = 1;
   size_t n = 0;
 };
-
-constexpr double kTieMetres = 1e-4;
-// P(X >= k) for X ~ Binomial(n, 1/2): the sign test's one-sided p.
-double sign_test(size_t k, size_t n);
 
 std::vector<Row> summarise(const std::vector<Method>& methods, const std::vector<Record>& records);
 std::string markdown(const std::string& title, const std::vector<Row>& rows);
