@@ -7,6 +7,7 @@
 #include "robicp/checkers/bound_checker.hpp"
 #include "robicp/checkers/counter_checker.hpp"
 #include "robicp/checkers/differential_checker.hpp"
+#include "robicp/checkers/error_change_checker.hpp"
 #include "robicp/checkers/motion.hpp"
 
 namespace robicp {
@@ -109,6 +110,38 @@ TEST(DifferentialTransformationChecker, TranslationAloneKeepsItGoing) {
   EXPECT_EQ(run.step(make_T({0, 0, 1}, 0, {0, 0.0009, 0})), CheckStatus::Converged);
 }
 
+// Feeds the matches' statistics of each iteration, as the ICP loop sets them before checking.
+CheckStatus step_with(Trace& run, double fitness, double rmse) {
+  run.state.fitness = fitness;
+  run.state.rmse = rmse;
+  return run.step(Eigen::Isometry3d::Identity());
+}
+
+TEST(ErrorChangeTransformationChecker, ConvergesWhenBothStatisticsStopChanging) {
+  const ErrorChangeTransformationChecker c(1e-6, 1e-6);
+  Trace run(c);
+  EXPECT_EQ(step_with(run, 0.8, 0.05), CheckStatus::Continue);        // nothing to compare with yet
+  EXPECT_EQ(step_with(run, 0.9, 0.04), CheckStatus::Continue);
+  EXPECT_EQ(step_with(run, 0.9, 0.04 - 2e-6), CheckStatus::Continue);  // the RMS distance still moves
+  EXPECT_EQ(step_with(run, 0.9 + 2e-6, 0.04 - 2e-6), CheckStatus::Continue);  // the fraction moves
+  EXPECT_EQ(step_with(run, 0.9 + 2e-6, 0.04 - 2.5e-6), CheckStatus::Converged);
+  EXPECT_NE(run.state.message.find("RMS distance"), std::string::npos) << run.state.message;
+}
+
+TEST(ErrorChangeTransformationChecker, ThresholdsAreStrictAndFromTheRegistry) {
+  Registry<TransformationChecker> reg("transformation checker");
+  register_transformation_checkers(reg);
+  const auto c = reg.create("ErrorChangeTransformationChecker", {{"maxFitnessChange", "0.015625"}, {"maxRmseChange", "0.001"}});
+  Trace run(*c);
+  EXPECT_EQ(step_with(run, 0.5, 0.1), CheckStatus::Continue);
+  EXPECT_EQ(step_with(run, 0.515625, 0.1), CheckStatus::Continue);  // a change equal to the threshold (2^-6) is not below it
+  EXPECT_EQ(step_with(run, 0.53, 0.1005), CheckStatus::Converged);
+  const auto d = reg.create("ErrorChangeTransformationChecker", {});
+  Trace defaults(*d);
+  EXPECT_EQ(step_with(defaults, 0.5, 0.1), CheckStatus::Continue);
+  EXPECT_EQ(step_with(defaults, 0.5, 0.1 + 5e-7), CheckStatus::Converged);  // Open3D's defaults, 1e-6
+}
+
 TEST(BoundTransformationChecker, FailsOnATooLargeTranslationSayingByHowMuch) {
   const BoundTransformationChecker c(1.0, 1.0);
   const Eigen::Isometry3d initial = make_T({0, 1, 0}, 0.7, {10, -4, 2});
@@ -136,8 +169,10 @@ TEST(Checkers, NonFiniteEstimateFails) {
   const CounterTransformationChecker counter(10);
   const DifferentialTransformationChecker diff(0.001, 0.001, 3);
   const BoundTransformationChecker bound(1, 1);
+  const ErrorChangeTransformationChecker change(1e-6, 1e-6);
   for (const TransformationChecker* c : {static_cast<const TransformationChecker*>(&counter),
                                          static_cast<const TransformationChecker*>(&diff),
+                                         static_cast<const TransformationChecker*>(&change),
                                          static_cast<const TransformationChecker*>(&bound)}) {
     CheckerState state;
     state.iteration = 1;
@@ -152,7 +187,8 @@ TEST(Checkers, OutOfRangeParametersAreNamed) {
   const std::pair<const char*, const char*> bad[] = {
       {"CounterTransformationChecker", "maxIterationCount"}, {"DifferentialTransformationChecker", "smoothLength"},
       {"DifferentialTransformationChecker", "minDiffRotErr"}, {"DifferentialTransformationChecker", "minDiffTransErr"},
-      {"BoundTransformationChecker", "maxRotationNorm"},     {"BoundTransformationChecker", "maxTranslationNorm"}};
+      {"BoundTransformationChecker", "maxRotationNorm"},     {"BoundTransformationChecker", "maxTranslationNorm"},
+      {"ErrorChangeTransformationChecker", "maxFitnessChange"}, {"ErrorChangeTransformationChecker", "maxRmseChange"}};
   for (const auto& [module, param] : bad) {
     const std::string value = std::string(param).find("Count") != std::string::npos ||
                                       std::string(param) == "smoothLength" ? "0" : "-0.5";

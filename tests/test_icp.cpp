@@ -140,6 +140,59 @@ TEST(Icp, CoarseToFineScaleRefinesAfterTheFirstConvergence) {
   EXPECT_EQ(one_more.status, Status::MaxIterations);
 }
 
+// Records what the loop tells the checkers of each iteration's matches.
+class MatchRecorder : public TransformationChecker {
+ public:
+  explicit MatchRecorder(std::vector<Eigen::Vector2d>& seen) : seen_(seen) {}
+  std::string name() const override { return "MatchRecorder"; }
+  CheckStatus check(const Eigen::Isometry3d&, const Eigen::Isometry3d&, CheckerState& s) const override {
+    seen_.emplace_back(s.fitness, s.rmse);
+    return CheckStatus::Continue;
+  }
+
+ private:
+  std::vector<Eigen::Vector2d>& seen_;
+};
+
+// The checkers get the first iteration's matched fraction and RMS distance as a brute-force nearest-neighbour
+// search finds them; with Open3D's criteria the registration stops when they stop changing, at the truth.
+TEST(Icp, ErrorChangeCheckerStopsWhenTheMatchesStopChanging) {
+  const OutlierPair p = make_outlier_pair(11);
+  const float max_dist = 0.5f;
+  Pipeline pipeline = parse_pipeline(R"(
+matcher: {KDTreeMatcher: {knn: 1, maxDist: 0.5}}
+outlierFilters: [{RobustOutlierFilter: {robustFct: cauchy, tuning: 0.8, scaleEstimator: mad}}]
+errorMinimizer: PointToPlaneErrorMinimizer
+transformationCheckers:
+  - ErrorChangeTransformationChecker: {maxFitnessChange: 1e-6, maxRmseChange: 1e-6}
+  - CounterTransformationChecker: {maxIterationCount: 100}
+)");
+  std::vector<Eigen::Vector2d> seen;
+  pipeline.checkers.push_back(std::make_shared<MatchRecorder>(seen));
+  const Result r = Icp(pipeline)(p.reading, p.reference);
+  ASSERT_EQ(r.status, Status::Converged) << r.message;
+  EXPECT_NE(r.message.find("ErrorChangeTransformationChecker"), std::string::npos) << r.message;
+  EXPECT_LT(translation_error(p.truth, r.transform), 0.01);
+  EXPECT_LT(rotation_error(p.truth, r.transform), 0.002);
+  ASSERT_EQ(seen.size(), static_cast<size_t>(r.iterations));
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_LT((seen.back() - seen[seen.size() - 2]).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_GT((seen[1] - seen[0]).cwiseAbs().maxCoeff(), 1e-6);  // it did not stop before the matches settled
+
+  Index matched = 0;
+  double squares = 0;
+  for (Index i = 0; i < p.reading.size(); ++i) {
+    const double d2 = (p.reference.points.colwise() - p.reading.points.col(i)).colwise().squaredNorm().minCoeff();
+    if (d2 > double(max_dist) * max_dist) continue;
+    ++matched;
+    squares += d2;
+  }
+  ASSERT_GT(matched, 0);
+  ASSERT_LT(matched, p.reading.size());  // the gate matters
+  EXPECT_NEAR(seen[0].x(), double(matched) / double(p.reading.size()), 1.5 / double(p.reading.size()));
+  EXPECT_NEAR(seen[0].y(), std::sqrt(squares / double(matched)), 1e-4 * seen[0].y());
+}
+
 TEST(Icp, SameSeedSameResult) {
   const Icp icp(default_pipeline());
   PointCloud ref = make_room(15000, 3), read = make_room(15000, 4);

@@ -132,7 +132,10 @@ bool refine_filters(const std::vector<std::shared_ptr<const OutlierFilter>>& fil
     any = true;
   }
   if (any)
-    for (CheckerState& c : ws.checker_states) c.deltas.clear();
+    for (CheckerState& c : ws.checker_states) {
+      c.deltas.clear();
+      c.history.clear();
+    }
   return any;
 }
 }  // namespace
@@ -290,6 +293,13 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
 
     t0 = Clock::now();
     compute_errors(ref, needs_point_to_plane_ && normals, ws);
+    // What the checkers see of this iteration's matches (ErrorChange: Open3D's fitness and inlier RMSE).
+    const double fitness = static_cast<double>(ws.p2p.size()) / static_cast<double>(n * static_cast<size_t>(k));
+    const double rmse = std::sqrt(ws.p2p.cast<double>().square().mean());
+    for (CheckerState& c : ws.checker_states) {
+      c.fitness = fitness;
+      c.rmse = rmse;
+    }
     ws.weights.setOnes(ws.p2p.size());
     for (size_t f = 0; f < pipeline_.outlier_filters.size(); ++f) {
       const auto& filter = *pipeline_.outlier_filters[f];

@@ -15,6 +15,10 @@ struct CheckerState {
   Eigen::Isometry3d initial = Eigen::Isometry3d::Identity();  // the registration's starting estimate
   int iteration = 0;                  // number of iterations done so far (1 after the first)
   std::vector<Eigen::Vector2d> deltas;  // (rotation rad, translation m) of past iterations, newest last
+  // The matches this iteration minimised (taken at `previous`): matches / (reading points x knn), Open3D's
+  // fitness, and their RMS point-to-point distance (m).
+  double fitness = 0, rmse = 0;
+  std::vector<Eigen::Vector2d> history;  // (fitness, rmse) of past iterations, for checkers that keep them
   std::string message;                // why it stopped/failed
 };
 
@@ -27,7 +31,7 @@ class TransformationChecker {
                             CheckerState& state) const = 0;
 };
 
-// Adds Counter/Differential/BoundTransformationChecker to the registry.
+// Adds Counter/Differential/ErrorChange/BoundTransformationChecker to the registry.
 void register_transformation_checkers(Registry<TransformationChecker>& registry);
 
 }  // namespace robicp
