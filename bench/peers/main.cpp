@@ -12,6 +12,8 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
+#include <sstream>
 
 #include "peers.hpp"
 #include "robicp/util/perturbation.hpp"
@@ -20,18 +22,59 @@
 
 namespace {
 
+const char* const kUsage =
+    "peers: robicp, Open3D and PCL on the same pairs, starts and clouds, one thread (docs/peers.md)\n"
+    "  --starts N          perturbed starts per pair (32)\n"
+    "  --pairs K           pairs per pair type (2)\n"
+    "  --seed S            seed of pairs, starts and sampling (1)\n"
+    "  --out DIR           tables and registrations.csv (peers-out)\n"
+    "  --data DIR          the shared data directory (../shared/data next to the source)\n"
+    "  --max-corr M        the peers' and robicp matched's max correspondence distance, m (1.5)\n"
+    "  --normals own|robicp  the peers estimate their reference normals (own) or take robicp matched's\n"
+    "  --min-diff-trans M  robicp matched's and PCL's stopping translation step, m (0.001)\n"
+    "  --min-diff-rot RAD  robicp matched's and PCL's stopping rotation step, rad (0.001)\n"
+    "  --libraries LIST    which to run, comma-separated, robicp included (robicp,open3d,pcl)\n"
+    "  --matched-stop peers|steps  robicp matched stops as Open3D does where it runs Open3D's algorithm\n"
+    "                      (L2, L1, Cauchy, Max. Dist.) and on the steps elsewhere, or on the steps everywhere (peers)\n";
+
 struct Options {
   int starts = 32, pairs = 2;
   std::string out = "peers-out", data = ROBICP_DATA_DIR;
   std::uint64_t seed = 1;
   double max_correspondence = 1.5;
   bool robicp_normals = false;  // the peers take robicp's reference normals instead of estimating their own
+  double min_diff_translation = 1e-3, min_diff_rotation = 1e-3;  // robicp matched's and PCL's stopping steps
+  std::set<std::string> libraries = {"robicp", "open3d", "pcl"};
+  peers::PeerSettings::Stop matched_stop = peers::PeerSettings::Stop::Peers;
 };
+
+std::set<std::string> parse_libraries(const std::string& list) {
+  std::set<std::string> out;
+  std::stringstream in(list);
+  for (std::string name; std::getline(in, name, ',');) {
+    if (name != "robicp" && name != "open3d" && name != "pcl")
+      throw std::runtime_error("--libraries: '" + name + "' is not one of robicp, open3d, pcl");
+    out.insert(name);
+  }
+  if (!out.count("robicp")) throw std::runtime_error("--libraries: robicp is the baseline of every comparison; list it");
+  return out;
+}
+
+double positive(const std::string& option, const char* v) {
+  char* end = nullptr;
+  const double x = std::strtod(v, &end);
+  if (end == v || *end || !(x > 0)) throw std::runtime_error(option + ": expected a positive number, got '" + v + "'");
+  return x;
+}
 
 Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    }
     const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
     if (!v) throw std::runtime_error("missing value after " + a);
     if (a == "--starts") o.starts = std::atoi(v);
@@ -40,12 +83,18 @@ Options parse(int argc, char** argv) {
     else if (a == "--data") o.data = v;
     else if (a == "--seed") o.seed = std::strtoull(v, nullptr, 10);
     else if (a == "--max-corr") o.max_correspondence = std::atof(v);
+    else if (a == "--min-diff-trans") o.min_diff_translation = positive(a, v);
+    else if (a == "--min-diff-rot") o.min_diff_rotation = positive(a, v);
+    else if (a == "--libraries") o.libraries = parse_libraries(v);
+    else if (a == "--matched-stop") {
+      if (std::string(v) != "peers" && std::string(v) != "steps") throw std::runtime_error("--matched-stop: peers or steps");
+      o.matched_stop = std::string(v) == "peers" ? peers::PeerSettings::Stop::Peers : peers::PeerSettings::Stop::Steps;
+    }
     else if (a == "--normals") {
       if (std::string(v) != "own" && std::string(v) != "robicp") throw std::runtime_error("--normals: own or robicp");
       o.robicp_normals = std::string(v) == "robicp";
     }
-    else throw std::runtime_error("unknown option " + a +
-                                  " (--starts N --pairs K --out DIR --data DIR --seed S --max-corr M --normals own|robicp)");
+    else throw std::runtime_error("unknown option " + a + " (see --help)");
     ++i;
   }
   return o;
@@ -83,16 +132,19 @@ int main(int argc, char** argv) try {
   const Options o = parse(argc, argv);
   peers::PeerSettings settings;
   settings.max_correspondence = o.max_correspondence;
+  settings.min_diff_translation = o.min_diff_translation;
+  settings.min_diff_rotation = o.min_diff_rotation;
+  settings.matched_stop = o.matched_stop;
   peers::RobicpRunner robicp(settings);
   std::vector<std::unique_ptr<peers::Peer>> peer_list;
-  peer_list.push_back(peers::make_open3d_peer(settings));
-  peer_list.push_back(peers::make_pcl_peer(settings));
+  if (o.libraries.count("open3d")) peer_list.push_back(peers::make_open3d_peer(settings));
+  if (o.libraries.count("pcl")) peer_list.push_back(peers::make_pcl_peer(settings));
   std::vector<peers::Method> methods;
   const std::vector<Slot> table = slots(robicp, peer_list, methods);
 
   std::filesystem::create_directories(o.out);
   std::ofstream raw(o.out + "/registrations.csv");
-  raw << "type,pair,start,family,library,dt_m,dtheta_rad,seconds,robicp_filter_seconds\n";
+  raw << "type,pair,start,family,library,dt_m,dtheta_rad,seconds,robicp_filter_seconds,iterations\n";
   std::map<std::string, std::vector<peers::Record>> by_type;
   std::vector<std::string> type_order;
   const auto t_begin = std::chrono::steady_clock::now();
@@ -119,11 +171,11 @@ int main(int argc, char** argv) try {
                                                    : peer_list[sl.library - 1]->align(sl.method, reading.points, initial);
         peers::Record r{row, p * static_cast<size_t>(o.starts) + static_cast<size_t>(s), robicp::translation_error(pair.truth, out.transform),
                         robicp::rotation_error(pair.truth, out.transform), out.seconds,
-                        sl.library == 0 ? filter_seconds : 0.0};
+                        sl.library == 0 ? filter_seconds : 0.0, out.iterations};
         records.push_back(r);
         raw << pair.type << ",\"" << pair.name << "\"," << s << ",\"" << methods[row].family << "\","
             << peers::label(methods[row]) << "," << r.dt << "," << r.dtheta << "," << r.seconds << ","
-            << r.filter_seconds << "\n";
+            << r.filter_seconds << "," << r.iterations << "\n";
       }
     }
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();

@@ -5,6 +5,7 @@
 #include <open3d/pipelines/registration/Registration.h>
 #include <open3d/pipelines/registration/RobustKernel.h>
 #include <open3d/pipelines/registration/TransformationEstimation.h>
+#include <open3d/utility/Logging.h>
 
 #include <chrono>
 #include <cstdio>
@@ -47,6 +48,10 @@ open3d::geometry::PointCloud to_open3d(const robicp::Matrix3Xf& points) {
 class Open3dPeer : public Peer {
  public:
   explicit Open3dPeer(const PeerSettings& s) : s_(s), kernels_(kernels()) {
+    // Open3D 0.16's RegistrationResult has no iteration count; its debug log has one line per iteration.
+    open3d::utility::Logger::GetInstance().SetPrintFunction([this](const std::string& line) {
+      if (line.find("ICP Iteration #") != std::string::npos) ++iterations_;
+    });
     for (Kernel& k : kernels_) {
       if (k.max_correspondence < 0) k.max_correspondence = s.max_correspondence;
       char corr[64];
@@ -76,11 +81,15 @@ class Open3dPeer : public Peer {
     const reg::TransformationEstimationPointToPlane estimation(k.kernel);
     // Open3D's documented defaults for the relative change of fitness and inlier RMSE; 40 iterations.
     const reg::ICPConvergenceCriteria criteria(1e-6, 1e-6, s_.max_iterations);
+    iterations_ = 0;
+    open3d::utility::SetVerbosityLevel(open3d::utility::VerbosityLevel::Debug);
     const auto t0 = std::chrono::steady_clock::now();
     const reg::RegistrationResult r =
         reg::RegistrationICP(source, target_, k.max_correspondence, initial.matrix(), estimation, criteria);
     const auto t1 = std::chrono::steady_clock::now();
+    open3d::utility::SetVerbosityLevel(open3d::utility::VerbosityLevel::Warning);
     Outcome o;
+    o.iterations = iterations_;
     o.transform.matrix() = r.transformation_;
     o.seconds = std::chrono::duration<double>(t1 - t0).count();
     return o;
@@ -101,8 +110,15 @@ class Open3dPeer : public Peer {
   std::vector<Kernel> kernels_;
   std::vector<Method> methods_;
   open3d::geometry::PointCloud target_;
+  int iterations_ = 0;  // counted from the debug log of the running call
 };
 }  // namespace
+
+std::vector<std::string> open3d_families() {
+  std::vector<std::string> out;
+  for (const Kernel& k : kernels()) out.push_back(k.family);
+  return out;
+}
 
 std::unique_ptr<Peer> make_open3d_peer(const PeerSettings& settings) {
   return std::make_unique<Open3dPeer>(settings);

@@ -58,6 +58,12 @@ Cloud::Ptr with_normals(const robicp::Matrix3Xf& points, int knn) {
   return kept;
 }
 
+// PCL's ICP keeps its iteration count protected.
+class CountingIcp : public pcl::IterativeClosestPointWithNormals<Point, Point> {
+ public:
+  int iterations() const { return nr_iterations_; }
+};
+
 struct Rejector {
   const char* family;
   std::string settings;
@@ -90,7 +96,7 @@ class PclPeer : public Peer {
     icp_.setMaxCorrespondenceDistance(s.max_correspondence);
     icp_.setMaximumIterations(s.max_iterations);
     // PCL compares the squared translation step with transformation_epsilon, and cos(rotation step) with
-    // the rotation epsilon: 1 mm and 1 mrad, as the paper's Differential checker (without its smoothing).
+    // the rotation epsilon: the steps robicp matched's Differential checker gets (without its smoothing).
     icp_.setTransformationEpsilon(s.min_diff_translation * s.min_diff_translation);
     icp_.setTransformationRotationEpsilon(std::cos(s.min_diff_rotation));
   }
@@ -118,14 +124,15 @@ class PclPeer : public Peer {
     Outcome o;
     o.transform.matrix() = icp_.getFinalTransformation().cast<double>();
     o.seconds = std::chrono::duration<double>(t1 - t0).count();
+    o.iterations = icp_.iterations();
     return o;
   }
 
   std::vector<std::string> unmatched() const override {
     return {"pcl: 1 nearest neighbour per point, matches beyond the max corr distance dropped (robicp matched: "
             "the same; paper: 3 neighbours, no gate)",
-            "pcl: stops when one step is < 1 mm and < 1 mrad (robicp averages 3 steps), or relative MSE "
-            "change < 1e-5 (PCL default)",
+            "pcl: stops when one step is below robicp's minDiffTransErr and minDiffRotErr (robicp averages 3 "
+            "steps), or on a relative MSE change < 1e-5 (PCL default)",
             "pcl: float registration (Matrix4f); point-to-plane LLS (small-angle linearisation)",
             "pcl: RejectorVarTrimmed has a fixed lambda 0.95 (robicp Var. Trim.: lambda 1.91)",
             "pcl: reference points whose normal is undefined (NaN) are dropped",
@@ -137,7 +144,7 @@ class PclPeer : public Peer {
   std::vector<Rejector> rejectors_;
   std::vector<Method> methods_;
   Cloud::Ptr target_;
-  pcl::IterativeClosestPointWithNormals<Point, Point> icp_;
+  CountingIcp icp_;
 };
 }  // namespace
 

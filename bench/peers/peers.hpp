@@ -24,6 +24,7 @@ const char* label(const Method& m);  // "robicp paper", "robicp matched", "open3
 struct Outcome {
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();  // reading -> reference
   double seconds = 0;                                           // the registration call only
+  int iterations = -1;                                          // -1: the library does not say
 };
 
 // Settings every peer shares (chosen once, documented in docs/peers.md).
@@ -31,8 +32,13 @@ struct PeerSettings {
   int normals_knn = 20;                 // the paper's SurfaceNormal knn
   int max_iterations = 40;              // the paper's Counter
   double max_correspondence = 1.5;      // m; robicp's KDTreeMatcher has none (infinite)
-  double min_diff_translation = 1e-3;   // m, the paper's Differential
+  // The paper's Differential (1 mm, 1 mrad): robicp matched's and PCL's stopping steps (Open3D has none).
+  double min_diff_translation = 1e-3;   // m
   double min_diff_rotation = 1e-3;      // rad
+  // How robicp matched stops: like the family's peer (Open3D's criteria, ErrorChangeTransformationChecker
+  // 1e-6 / 1e-6, where robicp runs Open3D's algorithm: L2, L1, Cauchy, Max. Dist.; the steps otherwise), or
+  // on the steps in every family.
+  enum class Stop { Peers, Steps } matched_stop = Stop::Peers;
 };
 
 // A peer library: its methods, a reference prepared once per pair (normals, kd-tree; not timed), and one
@@ -49,6 +55,7 @@ class Peer {
 };
 
 std::unique_ptr<Peer> make_open3d_peer(const PeerSettings& settings);
+std::vector<std::string> open3d_families();  // the families Open3D has a row in
 std::unique_ptr<Peer> make_pcl_peer(const PeerSettings& settings);
 
 // robicp, two methods per family, paper then matched:

@@ -1,7 +1,9 @@
 // robicp in two variants per filter family: the paper's pipeline (Table II) with the filter at its Table III
 // "All" parameter, built exactly as study/src/runner.cpp make_icps does; and the same pipeline matched to
 // what the peers do, wherever robicp has the option (see RobicpRunner in peers.hpp).
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <cstdio>
 #include <stdexcept>
 
@@ -34,6 +36,12 @@ const PaperChoice kChoices[] = {
     {"Median", "Median", 1.0},
 };
 
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 std::string describe(const robicp::PaperFilter& f, const char* name) {
   std::string s = name;
   if (!f.parameter.empty()) s += " " + f.parameter + "=" + f.params.at(f.parameter);
@@ -52,6 +60,18 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
   // the same algorithms differed systematically on the derived pairs before: docs/peers.md).
   matched.reference_filters.push_back(robicp::registries().data_filters.create(
       "SurfaceNormalDataPointsFilter", {{"knn", std::to_string(settings.normals_knn)}, {"keepNormals", "1"}}));
+  const auto checker = [](const char* name, const std::map<std::string, std::string>& values) {
+    return std::shared_ptr<const robicp::TransformationChecker>(robicp::registries().checkers.create(name, values));
+  };
+  const auto counter = checker("CounterTransformationChecker", {{"maxIterationCount", number(settings.max_iterations)}});
+  // PCL's stopping steps (its epsilons); the paper rows keep the paper's 1 mm / 1 mrad.
+  const auto steps = checker("DifferentialTransformationChecker",
+                             {{"minDiffTransErr", number(settings.min_diff_translation)},
+                              {"minDiffRotErr", number(settings.min_diff_rotation)},
+                              {"smoothLength", "3"}});
+  // Open3D's ICPConvergenceCriteria defaults, which bench/peers gives Open3D.
+  const auto open3d = checker("ErrorChangeTransformationChecker", {{"maxFitnessChange", "1e-6"}, {"maxRmseChange", "1e-6"}});
+  const std::vector<std::string> o3d = open3d_families();
   char gate[48];
   std::snprintf(gate, sizeof gate, "knn 1, maxDist %.2f m", settings.max_correspondence);
 
@@ -71,13 +91,20 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
       f.params["scaleDistance"] = "coarseToFine";
     }
     p = matched;
+    // Open3D's stop where robicp runs Open3D's algorithm (a fixed scale or none: L2, L1, Cauchy, Max. Dist.).
+    // The MAD rows differ from Open3D's kernels anyway; under Open3D's stop they ran to the 40 iterations
+    // for 0.1-2 mm (docs/peers.md), so they keep the steps.
+    const bool fixed_scale = !f.params.count("scaleEstimator") || f.params.at("scaleEstimator") == "none";
+    const bool like_open3d = settings.matched_stop == PeerSettings::Stop::Peers && fixed_scale &&
+                             std::find(o3d.begin(), o3d.end(), c.family) != o3d.end();
+    p.checkers = {counter, like_open3d ? open3d : steps};
     p.outlier_filters = {robicp::registries().outlier_filters.create(f.module, f.params)};
     // The label says what runs: coarseToFine only where the filter refines (not L1 or fixed-scale Cauchy).
     const char* weights = !robust ? ", " : p.outlier_filters[0]->refines() ? " point2plane coarseToFine, " : " point2plane, ";
     impl_->matched_icp = impl_->icps.size();
     impl_->icps.push_back(std::make_unique<Icp>(std::move(p)));
-    methods_.push_back({c.family, "robicp", describe(f, c.name) + weights + gate + ", point-to-plane",
-                        Variant::Matched});
+    methods_.push_back({c.family, "robicp", describe(f, c.name) + weights + gate + ", point-to-plane" +
+                        (like_open3d ? ", Open3D's stop" : ", stop on steps"), Variant::Matched});
   }
 }
 
@@ -107,7 +134,7 @@ Outcome RobicpRunner::align(size_t method, const robicp::PointCloud& filtered_re
   const robicp::Reference& ref = matched ? *impl_->matched_reference : *impl_->paper_reference;
   const robicp::Result r = impl_->icps[method]->align(filtered_reading, ref, initial);
   const auto t1 = std::chrono::steady_clock::now();
-  return {r.transform, std::chrono::duration<double>(t1 - t0).count()};
+  return {r.transform, std::chrono::duration<double>(t1 - t0).count(), r.iterations};
 }
 
 }  // namespace peers

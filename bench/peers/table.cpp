@@ -21,9 +21,10 @@ double quantile(std::vector<double> v, double q) {
 }
 
 Row summarise_one(const Method& m, const std::vector<Record>& mine) {
-  std::vector<double> t, r, ms, msf;
+  std::vector<double> t, r, ms, msf, its;
   size_t failures = 0;
   for (const Record& x : mine) {
+    if (x.iterations >= 0) its.push_back(x.iterations);
     t.push_back(x.dt * 1000);
     r.push_back(x.dtheta * kDeg);
     ms.push_back(x.seconds * 1000);
@@ -33,6 +34,7 @@ Row summarise_one(const Method& m, const std::vector<Record>& mine) {
   Row row{m, quantile(t, 0.5), quantile(t, 0.9), quantile(r, 0.5), quantile(r, 0.9),
           mine.empty() ? NAN : static_cast<double>(failures) / static_cast<double>(mine.size()),
           quantile(ms, 0.5), quantile(msf, 0.5)};
+  row.iterations = quantile(its, 0.5);
   row.n = mine.size();
   return row;
 }
@@ -113,15 +115,16 @@ std::string paired(const Row& r) {
 std::string markdown(const std::string& title, const std::vector<Row>& rows) {
   std::string out = "### " + title + "\n\n";
   out += "| family | library | settings | n | t med (mm) | t p90 (mm) | r med (deg) | r p90 (deg) | fail % "
-         "| ms med | ms med +filter | x matched | x matched+filter | x paper | matched better-worse-tie | p worse |\n";
-  out += "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+         "| it med | ms med | ms med +filter | x matched | x matched+filter | x paper | matched better-worse-tie | p worse |\n";
+  out += "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
   char buf[512];
   for (const Row& r : rows) {
     const bool base = r.method.variant != Variant::Peer;
     std::snprintf(buf, sizeof buf,
-                  "| %s | %s | %s | %zu | %.1f | %.1f | %.2f | %.2f | %.1f | %.1f | %s | %s | %s | %s | %s | %s |\n",
+                  "| %s | %s | %s | %zu | %.1f | %.1f | %.2f | %.2f | %.1f | %s | %.1f | %s | %s | %s | %s | %s | %s |\n",
                   r.method.family.c_str(), label(r.method), r.method.settings.c_str(), r.n, r.t_median, r.t_p90,
-                  r.r_median, r.r_p90, 100 * r.failure_rate, r.ms, base ? num(r.ms_with_filter, "%.1f").c_str() : "-",
+                  r.r_median, r.r_p90, 100 * r.failure_rate,
+                  std::isnan(r.iterations) ? "-" : num(r.iterations, "%.0f").c_str(), r.ms, base ? num(r.ms_with_filter, "%.1f").c_str() : "-",
                   base ? "-" : num(r.ratio, "%.2f").c_str(), base ? "-" : num(r.ratio_with_filter, "%.2f").c_str(),
                   base ? "-" : num(r.ratio_paper, "%.2f").c_str(), base ? "-" : paired(r).c_str(),
                   base ? "-" : num(r.p_robicp_worse, "%.3f").c_str());
@@ -132,13 +135,13 @@ std::string markdown(const std::string& title, const std::vector<Row>& rows) {
 
 std::string csv(const std::vector<Row>& rows) {
   std::string out = "family,library,settings,n,t_median_mm,t_p90_mm,r_median_deg,r_p90_deg,failure_rate,"
-                    "ms_median,ms_median_with_robicp_filter,ratio_to_matched,ratio_to_matched_with_filter,ratio_to_paper,"
+                    "iterations_median,ms_median,ms_median_with_robicp_filter,ratio_to_matched,ratio_to_matched_with_filter,ratio_to_paper,"
                     "matched_better,matched_worse,ties,p_matched_worse\n";
   char buf[512];
   for (const Row& r : rows) {
-    std::snprintf(buf, sizeof buf, "%s,%s,\"%s\",%zu,%.3f,%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.4f,%.4f,%.4f,%zu,%zu,%zu,%.4f\n",
+    std::snprintf(buf, sizeof buf, "%s,%s,\"%s\",%zu,%.3f,%.3f,%.4f,%.4f,%.4f,%.1f,%.3f,%.3f,%.4f,%.4f,%.4f,%zu,%zu,%zu,%.4f\n",
                   r.method.family.c_str(), label(r.method), r.method.settings.c_str(), r.n, r.t_median, r.t_p90,
-                  r.r_median, r.r_p90, r.failure_rate, r.ms, r.method.variant != Variant::Peer ? r.ms_with_filter : r.ms,
+                  r.r_median, r.r_p90, r.failure_rate, r.iterations, r.ms, r.method.variant != Variant::Peer ? r.ms_with_filter : r.ms,
                   r.ratio, r.ratio_with_filter, r.ratio_paper, r.robicp_better, r.robicp_worse, r.ties, r.p_robicp_worse);
     out += buf;
   }

@@ -1,5 +1,6 @@
 #pragma once
 // Per-registration records and the summary table of one pair type (Markdown and CSV).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@ struct Record {
   double dt = 0, dtheta = 0;        // translation (m) and rotation (rad) error against the truth
   double seconds = 0;               // the registration call
   double filter_seconds = 0;        // robicp only: its reading filters for this start
+  int iterations = -1;              // -1: the library does not say (Open3D)
 };
 
 struct Row {
@@ -20,6 +22,7 @@ struct Row {
   double t_median = 0, t_p90 = 0, r_median = 0, r_p90 = 0;  // mm, degrees
   double failure_rate = 0;                                  // error > 0.5 m or > 10 degrees
   double ms = 0, ms_with_filter = 0;                        // medians
+  double iterations = NAN;                                  // median; NaN: the library does not say
   // Peer rows: this / robicp matched (same family), / robicp matched with its reading filters, / robicp
   // paper; 0 for robicp's rows.
   double ratio = 0, ratio_with_filter = 0, ratio_paper = 0;
