@@ -16,8 +16,6 @@ namespace robicp {
 namespace {
 
 using test::random_transform;
-using test::rotation_error;
-using test::translation_error;
 
 // Owns what a MatchedPairs views. `original` is the reading before any estimate is applied.
 struct Scene {

@@ -112,8 +112,8 @@ TEST(Resources, TenMillionPointReadingIsProcessedWhenSubsampledFirst) {
   const Budget budget("2500M");  // less than SurfaceNormal needs on all 10 M points (above), with room for ASan
   const Result r = icp(reading, reference, Eigen::Isometry3d::Identity(), 1);
   EXPECT_EQ(r.status, Status::Converged) << r.message;
-  EXPECT_LT(test::translation_error(truth, r.transform), 0.01);
-  EXPECT_LT(test::rotation_error(truth, r.transform), 0.2 * M_PI / 180);
+  EXPECT_LT(translation_error(truth, r.transform), 0.01);
+  EXPECT_LT(rotation_error(truth, r.transform), 0.2 * M_PI / 180);
 }
 
 // The real limit: under an address-space limit of 1.5 GiB above what the process uses, the 10 M-point

@@ -83,10 +83,4 @@ Eigen::Isometry3d random_transform(std::uint64_t seed, double max_translation, d
   return random_perturbation(seed, max_translation, max_angle_deg);
 }
 
-double translation_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return robicp::translation_error(a, b);
-}
-
-double rotation_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) { return robicp::rotation_error(a, b); }
-
 }  // namespace robicp::test

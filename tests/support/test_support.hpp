@@ -1,10 +1,11 @@
 #pragma once
-// Shared helpers for tests: data paths, synthetic scenes, random rigid transforms.
+// Shared helpers for tests: data paths, synthetic scenes, random rigid transforms (errors: perturbation.hpp).
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
 
 #include "robicp/cloud.hpp"
+#include "robicp/util/perturbation.hpp"  // translation_error, rotation_error: the study's own measures
 
 namespace robicp::test {
 
@@ -23,8 +24,5 @@ void add_noise(PointCloud& cloud, double sigma, std::uint64_t seed);
 // Rigid transform: translation uniform in a ball of radius `max_translation`, rotation uniform in
 // [0, max_angle_deg] about a uniformly random axis (the paper's perturbation).
 Eigen::Isometry3d random_transform(std::uint64_t seed, double max_translation, double max_angle_deg);
-// Translation error |t| and rotation error angle (rad) of A^-1 B.
-double translation_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
-double rotation_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
 
 }  // namespace robicp::test
