@@ -34,8 +34,9 @@ const char* const kUsage =
     "  --min-diff-trans M  robicp matched's and PCL's stopping translation step, m (0.001)\n"
     "  --min-diff-rot RAD  robicp matched's and PCL's stopping rotation step, rad (0.001)\n"
     "  --libraries LIST    which to run, comma-separated, robicp included (robicp,open3d,pcl)\n"
-    "  --matched-stop peers|steps  robicp matched stops as Open3D does where it runs Open3D's algorithm\n"
-    "                      (L2, L1, Cauchy, Max. Dist.) and on the steps elsewhere, or on the steps everywhere (peers)\n";
+    "  --matched-stop peers|steps|open3d  robicp matched stops as Open3D does where it runs Open3D's\n"
+    "                      algorithm (L2, L1, Cauchy, Max. Dist.) and on the steps elsewhere (peers), on the steps\n"
+    "                      everywhere, or as Open3D does everywhere\n";
 
 struct Options {
   int starts = 32, pairs = 2;
@@ -87,8 +88,11 @@ Options parse(int argc, char** argv) {
     else if (a == "--min-diff-rot") o.min_diff_rotation = positive(a, v);
     else if (a == "--libraries") o.libraries = parse_libraries(v);
     else if (a == "--matched-stop") {
-      if (std::string(v) != "peers" && std::string(v) != "steps") throw std::runtime_error("--matched-stop: peers or steps");
-      o.matched_stop = std::string(v) == "peers" ? peers::PeerSettings::Stop::Peers : peers::PeerSettings::Stop::Steps;
+      const std::string stop = v;
+      if (stop == "peers") o.matched_stop = peers::PeerSettings::Stop::Peers;
+      else if (stop == "steps") o.matched_stop = peers::PeerSettings::Stop::Steps;
+      else if (stop == "open3d") o.matched_stop = peers::PeerSettings::Stop::Open3d;
+      else throw std::runtime_error("--matched-stop: peers, steps or open3d, not '" + stop + "'");
     }
     else if (a == "--normals") {
       if (std::string(v) != "own" && std::string(v) != "robicp") throw std::runtime_error("--normals: own or robicp");

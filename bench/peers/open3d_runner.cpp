@@ -98,7 +98,9 @@ class Open3dPeer : public Peer {
   std::vector<std::string> unmatched() const override {
     return {"open3d: 1 nearest neighbour per point, matches beyond the max corr distance dropped (robicp matched: "
             "the same; paper: 3 neighbours, no gate)",
-            "open3d: stops on relative change of fitness and RMSE < 1e-6 (defaults), not 1 mm / 1 mrad",
+            "open3d: stops when fitness and inlier RMSE change by < 1e-6 (defaults); robicp matched stops so too "
+            "(ErrorChangeTransformationChecker, one iteration later) in L2, L1, Cauchy and Max. Dist., on 1 mm / "
+            "1 mrad steps in the MAD rows",
             "open3d: kernels use a fixed scale k (no MAD scale); Huber/GM/Tukey k = 0.1 (tutorial value)",
             "open3d: kernels weigh point-to-plane residuals (robicp matched: the same; paper: point-to-point "
             "distances)",

@@ -36,9 +36,9 @@ struct PeerSettings {
   double min_diff_translation = 1e-3;   // m
   double min_diff_rotation = 1e-3;      // rad
   // How robicp matched stops: like the family's peer (Open3D's criteria, ErrorChangeTransformationChecker
-  // 1e-6 / 1e-6, where robicp runs Open3D's algorithm: L2, L1, Cauchy, Max. Dist.; the steps otherwise), or
-  // on the steps in every family.
-  enum class Stop { Peers, Steps } matched_stop = Stop::Peers;
+  // 1e-6 / 1e-6, where robicp runs Open3D's algorithm: L2, L1, Cauchy, Max. Dist.; the steps otherwise),
+  // on the steps in every family, or on Open3D's criteria in every family.
+  enum class Stop { Peers, Steps, Open3d } matched_stop = Stop::Peers;
 };
 
 // A peer library: its methods, a reference prepared once per pair (normals, kd-tree; not timed), and one

@@ -95,8 +95,9 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
     // The MAD rows differ from Open3D's kernels anyway; under Open3D's stop they ran to the 40 iterations
     // for 0.1-2 mm (docs/peers.md), so they keep the steps.
     const bool fixed_scale = !f.params.count("scaleEstimator") || f.params.at("scaleEstimator") == "none";
-    const bool like_open3d = settings.matched_stop == PeerSettings::Stop::Peers && fixed_scale &&
-                             std::find(o3d.begin(), o3d.end(), c.family) != o3d.end();
+    const bool like_open3d = settings.matched_stop == PeerSettings::Stop::Open3d ||
+                             (settings.matched_stop == PeerSettings::Stop::Peers && fixed_scale &&
+                              std::find(o3d.begin(), o3d.end(), c.family) != o3d.end());
     p.checkers = {counter, like_open3d ? open3d : steps};
     p.outlier_filters = {robicp::registries().outlier_filters.create(f.module, f.params)};
     // The label says what runs: coarseToFine only where the filter refines (not L1 or fixed-scale Cauchy).
