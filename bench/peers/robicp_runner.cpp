@@ -47,6 +47,33 @@ std::string describe(const robicp::PaperFilter& f, const char* name) {
   if (!f.parameter.empty()) s += " " + f.parameter + "=" + f.params.at(f.parameter);
   return s;
 }
+
+// The checkers a matched row can stop on: the 40 iterations, and either the steps PCL gets (its epsilons;
+// the paper rows keep the paper's 1 mm / 1 mrad) or Open3D's ICPConvergenceCriteria defaults.
+struct Stops {
+  std::shared_ptr<const robicp::TransformationChecker> counter, steps, open3d;
+};
+Stops make_stops(const PeerSettings& s) {
+  const auto make = [](const char* name, const std::map<std::string, std::string>& values) {
+    return std::shared_ptr<const robicp::TransformationChecker>(robicp::registries().checkers.create(name, values));
+  };
+  return {make("CounterTransformationChecker", {{"maxIterationCount", number(s.max_iterations)}}),
+          make("DifferentialTransformationChecker", {{"minDiffTransErr", number(s.min_diff_translation)},
+                                                     {"minDiffRotErr", number(s.min_diff_rotation)},
+                                                     {"smoothLength", "3"}}),
+          make("ErrorChangeTransformationChecker", {{"maxFitnessChange", "1e-6"}, {"maxRmseChange", "1e-6"}})};
+}
+
+// With --matched-stop peers: Open3D's stop where robicp runs Open3D's algorithm (a fixed scale or none in a
+// family Open3D has: L2, L1, Cauchy, Max. Dist.). The MAD rows differ from Open3D's kernels anyway; under
+// Open3D's stop they ran 28-40 iterations for -2 to +30 mm (docs/peers.md), so they keep the steps.
+bool stops_like_open3d(const PeerSettings& s, const std::string& family, const robicp::PaperFilter& f) {
+  if (s.matched_stop != PeerSettings::Stop::Peers) return s.matched_stop == PeerSettings::Stop::Open3d;
+  const bool fixed_scale = !f.params.count("scaleEstimator") || f.params.at("scaleEstimator") == "none";
+  const std::vector<std::string> o3d = open3d_families();
+  return fixed_scale && std::find(o3d.begin(), o3d.end(), family) != o3d.end();
+}
+
 }  // namespace
 
 RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_unique<Impl>()) {
@@ -60,18 +87,7 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
   // the same algorithms differed systematically on the derived pairs before: docs/peers.md).
   matched.reference_filters.push_back(robicp::registries().data_filters.create(
       "SurfaceNormalDataPointsFilter", {{"knn", std::to_string(settings.normals_knn)}, {"keepNormals", "1"}}));
-  const auto checker = [](const char* name, const std::map<std::string, std::string>& values) {
-    return std::shared_ptr<const robicp::TransformationChecker>(robicp::registries().checkers.create(name, values));
-  };
-  const auto counter = checker("CounterTransformationChecker", {{"maxIterationCount", number(settings.max_iterations)}});
-  // PCL's stopping steps (its epsilons); the paper rows keep the paper's 1 mm / 1 mrad.
-  const auto steps = checker("DifferentialTransformationChecker",
-                             {{"minDiffTransErr", number(settings.min_diff_translation)},
-                              {"minDiffRotErr", number(settings.min_diff_rotation)},
-                              {"smoothLength", "3"}});
-  // Open3D's ICPConvergenceCriteria defaults, which bench/peers gives Open3D.
-  const auto open3d = checker("ErrorChangeTransformationChecker", {{"maxFitnessChange", "1e-6"}, {"maxRmseChange", "1e-6"}});
-  const std::vector<std::string> o3d = open3d_families();
+  const Stops stops = make_stops(settings);
   char gate[48];
   std::snprintf(gate, sizeof gate, "knn 1, maxDist %.2f m", settings.max_correspondence);
 
@@ -91,14 +107,8 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
       f.params["scaleDistance"] = "coarseToFine";
     }
     p = matched;
-    // Open3D's stop where robicp runs Open3D's algorithm (a fixed scale or none: L2, L1, Cauchy, Max. Dist.).
-    // The MAD rows differ from Open3D's kernels anyway; under Open3D's stop they ran to the 40 iterations
-    // for 0.1-2 mm (docs/peers.md), so they keep the steps.
-    const bool fixed_scale = !f.params.count("scaleEstimator") || f.params.at("scaleEstimator") == "none";
-    const bool like_open3d = settings.matched_stop == PeerSettings::Stop::Open3d ||
-                             (settings.matched_stop == PeerSettings::Stop::Peers && fixed_scale &&
-                              std::find(o3d.begin(), o3d.end(), c.family) != o3d.end());
-    p.checkers = {counter, like_open3d ? open3d : steps};
+    const bool like_open3d = stops_like_open3d(settings, c.family, f);
+    p.checkers = {stops.counter, like_open3d ? stops.open3d : stops.steps};
     p.outlier_filters = {robicp::registries().outlier_filters.create(f.module, f.params)};
     // The label says what runs: coarseToFine only where the filter refines (not L1 or fixed-scale Cauchy).
     const char* weights = !robust ? ", " : p.outlier_filters[0]->refines() ? " point2plane coarseToFine, " : " point2plane, ";
