@@ -149,6 +149,7 @@ class MatchRecorder : public TransformationChecker {
     seen_.emplace_back(s.fitness, s.rmse);
     return CheckStatus::Continue;
   }
+  bool uses_match_statistics() const override { return true; }
 
  private:
   std::vector<Eigen::Vector2d>& seen_;

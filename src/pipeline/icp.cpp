@@ -156,6 +156,7 @@ Icp::Icp(Pipeline pipeline) : pipeline_(std::move(pipeline)) {
   if (pipeline_.checkers.empty()) throw ConfigError("pipeline has no transformation checker: it would never stop");
   for (const auto& f : pipeline_.outlier_filters)
     needs_point_to_plane_ |= f->distance_type() == DistanceType::PointToPlane;
+  for (const auto& c : pipeline_.checkers) needs_match_statistics_ |= c->uses_match_statistics();
 }
 
 std::shared_ptr<const Reference> Icp::prepare_reference(PointCloud cloud, std::uint64_t seed) const {
@@ -293,12 +294,13 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
 
     t0 = Clock::now();
     compute_errors(ref, needs_point_to_plane_ && normals, ws);
-    // What the checkers see of this iteration's matches (ErrorChange: Open3D's fitness and inlier RMSE).
-    const double fitness = static_cast<double>(ws.p2p.size()) / static_cast<double>(n * static_cast<size_t>(k));
-    const double rmse = std::sqrt(ws.p2p.cast<double>().square().mean());
-    for (CheckerState& c : ws.checker_states) {
-      c.fitness = fitness;
-      c.rmse = rmse;
+    if (needs_match_statistics_) {  // ErrorChange: Open3D's fitness and inlier RMSE of this iteration's matches
+      const double fitness = static_cast<double>(ws.p2p.size()) / static_cast<double>(n * static_cast<size_t>(k));
+      const double rmse = std::sqrt(ws.p2p.cast<double>().square().mean());
+      for (CheckerState& c : ws.checker_states) {
+        c.fitness = fitness;
+        c.rmse = rmse;
+      }
     }
     ws.weights.setOnes(ws.p2p.size());
     for (size_t f = 0; f < pipeline_.outlier_filters.size(); ++f) {

@@ -22,6 +22,7 @@ class ErrorChangeTransformationChecker : public TransformationChecker {
   // maxFitnessChange and maxRmseChange.
   CheckStatus check(const Eigen::Isometry3d& previous, const Eigen::Isometry3d& current,
                     CheckerState& state) const override;
+  bool uses_match_statistics() const override { return true; }
 
  private:
   double max_fitness_, max_rmse_;

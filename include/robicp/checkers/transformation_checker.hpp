@@ -15,8 +15,8 @@ struct CheckerState {
   Eigen::Isometry3d initial = Eigen::Isometry3d::Identity();  // the registration's starting estimate
   int iteration = 0;                  // number of iterations done so far (1 after the first)
   std::vector<Eigen::Vector2d> deltas;  // (rotation rad, translation m) of past iterations, newest last
-  // The matches this iteration minimised (taken at `previous`): matches / (reading points x knn), Open3D's
-  // fitness, and their RMS point-to-point distance (m).
+  // The matches this iteration minimised (taken at `previous`), for checkers that use them: matches /
+  // (reading points x knn), Open3D's fitness, and their RMS point-to-point distance (m).
   double fitness = 0, rmse = 0;
   std::vector<Eigen::Vector2d> history;  // (fitness, rmse) of past iterations, for checkers that keep them
   std::string message;                // why it stopped/failed
@@ -29,6 +29,8 @@ class TransformationChecker {
   // Called after each iteration with the estimate before and after it.
   virtual CheckStatus check(const Eigen::Isometry3d& previous, const Eigen::Isometry3d& current,
                             CheckerState& state) const = 0;
+  // Whether it reads state.fitness and state.rmse (the loop computes them only then).
+  virtual bool uses_match_statistics() const { return false; }
 };
 
 // Adds Counter/Differential/ErrorChange/BoundTransformationChecker to the registry.

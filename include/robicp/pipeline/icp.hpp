@@ -110,6 +110,7 @@ class Icp {
                                            const Eigen::Isometry3d& initial) const;
   Pipeline pipeline_;
   bool needs_point_to_plane_ = false;
+  bool needs_match_statistics_ = false;  // a checker reads the matches' fraction and RMS distance
 };
 
 }  // namespace robicp
