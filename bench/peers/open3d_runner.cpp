@@ -59,6 +59,7 @@ class Open3dPeer : public Peer {
       methods_.push_back({k.family, "open3d", k.settings + corr + ", point-to-plane"});
     }
   }
+  ~Open3dPeer() override { open3d::utility::Logger::GetInstance().ResetPrintFunction(); }  // it holds `this`
   const std::vector<Method>& methods() const override { return methods_; }
 
   void set_reference(const robicp::Matrix3Xf& reference, const robicp::Matrix3Xf* normals) override {

@@ -28,10 +28,9 @@ CheckStatus ErrorChangeTransformationChecker::check(const Eigen::Isometry3d& pre
     state.message = "the estimate is not finite";
     return CheckStatus::Failed;
   }
-  state.history.emplace_back(state.fitness, state.rmse);
-  const size_t n = state.history.size();
-  if (n < 2) return CheckStatus::Continue;
-  const Eigen::Vector2d change = (state.history[n - 1] - state.history[n - 2]).cwiseAbs();
+  const Eigen::Vector2d now(state.fitness, state.rmse);
+  const Eigen::Vector2d change = (now - state.last_statistics).cwiseAbs();  // NaN on the first iteration
+  state.last_statistics = now;
   if (!(change.x() < max_fitness_ && change.y() < max_rmse_)) return CheckStatus::Continue;
   char buf[200];
   std::snprintf(buf, sizeof buf, "change of the matched fraction %.3g < %.3g and of the RMS distance %.3g m < %.3g",

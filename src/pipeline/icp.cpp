@@ -134,7 +134,7 @@ bool refine_filters(const std::vector<std::shared_ptr<const OutlierFilter>>& fil
   if (any)
     for (CheckerState& c : ws.checker_states) {
       c.deltas.clear();
-      c.history.clear();
+      c.last_statistics.setConstant(std::numeric_limits<double>::quiet_NaN());
     }
   return any;
 }

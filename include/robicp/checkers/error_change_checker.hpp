@@ -18,8 +18,8 @@ class ErrorChangeTransformationChecker : public TransformationChecker {
   static std::unique_ptr<TransformationChecker> create(const Params& params);
 
   std::string name() const override { return "ErrorChangeTransformationChecker"; }
-  // Pushes (state.fitness, state.rmse) into state.history; Converged when the last two differ by less than
-  // maxFitnessChange and maxRmseChange.
+  // Converged when (state.fitness, state.rmse) differ from the previous iteration's (kept in
+  // state.last_statistics) by less than maxFitnessChange and maxRmseChange.
   CheckStatus check(const Eigen::Isometry3d& previous, const Eigen::Isometry3d& current,
                     CheckerState& state) const override;
   bool uses_match_statistics() const override { return true; }

@@ -1,6 +1,7 @@
 #pragma once
 // Transformation checkers decide after each iteration: go on, converged, out of iterations, or failed.
 #include <Eigen/Geometry>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,8 @@ struct CheckerState {
   // The matches this iteration minimised (taken at `previous`), for checkers that use them: matches /
   // (reading points x knn), Open3D's fitness, and their RMS point-to-point distance (m).
   double fitness = 0, rmse = 0;
-  std::vector<Eigen::Vector2d> history;  // (fitness, rmse) of past iterations, for checkers that keep them
+  // (fitness, rmse) a checker kept from the previous iteration; NaN: none yet
+  Eigen::Vector2d last_statistics = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::string message;                // why it stopped/failed
 };
 
