@@ -51,38 +51,14 @@ target_include_directories(robicp PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(robicp PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 
-# The paper's experiment as a product: datasets, simulator, runner, results, report (apart from the library).
-file(GLOB_RECURSE ROBICP_STUDY_SOURCES CONFIGURE_DEPENDS study/src/*.cpp)
-if(ROBICP_STUDY_SOURCES)
-  find_package(SQLite3 REQUIRED)
-  add_library(robicp_study ${ROBICP_STUDY_SOURCES})
-  target_include_directories(robicp_study PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/study/include>)
-  target_link_libraries(robicp_study PUBLIC robicp PRIVATE nanoflann::nanoflann SQLite::SQLite3 yaml-cpp)
-  target_compile_options(robicp_study PRIVATE -Wall -Wextra)
-endif()
-
-# Scan-to-map ICP mapping with a moving-window map (the paper's indoor-outdoor test); reads study's sequences.
-file(GLOB ROBICP_MAPPING_SOURCES CONFIGURE_DEPENDS mapping/src/*.cpp)
-if(ROBICP_MAPPING_SOURCES AND TARGET robicp_study)
-  add_library(robicp_mapping ${ROBICP_MAPPING_SOURCES})
-  target_include_directories(robicp_mapping PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/mapping/include>)
-  target_link_libraries(robicp_mapping PUBLIC robicp robicp_study)
-  target_compile_options(robicp_mapping PRIVATE -Wall -Wextra)
-endif()
-
+# Apart from the library: helpers (progress bar, gnuplot runner), scan sources and the simulator, the study,
+# mapping, the CLI. Mapping reads datasets, never the study.
+add_subdirectory(support)
+add_subdirectory(datasets)
+add_subdirectory(study)
+add_subdirectory(mapping)
 if(ROBICP_BUILD_APPS)
-  find_package(CLI11 REQUIRED)
-  file(GLOB ROBICP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/robicp/*.cpp)
-  add_executable(robicp_cli ${ROBICP_APP_SOURCES})
-  set_target_properties(robicp_cli PROPERTIES OUTPUT_NAME robicp)
-  target_link_libraries(robicp_cli PRIVATE robicp CLI11::CLI11)
-  if(TARGET robicp_study)
-    target_link_libraries(robicp_cli PRIVATE robicp_study)
-  endif()
-  if(TARGET robicp_mapping)
-    target_link_libraries(robicp_cli PRIVATE robicp_mapping)
-  endif()
-  install(TARGETS robicp_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  add_subdirectory(apps/robicp)
 endif()
 
 if(ROBICP_BUILD_TESTS)
@@ -101,6 +77,7 @@ endif()
 include(CMakePackageConfigHelpers)
 install(TARGETS robicp EXPORT robicpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# include/ holds the public headers only; private ones sit next to their .cpp in src/.
 install(DIRECTORY include/robicp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT robicpTargets NAMESPACE robicp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/robicp)
 configure_package_config_file(cmake/robicpConfig.cmake.in
@@ -110,10 +87,3 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/robicpConfigVersion
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/robicpConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/robicpConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/robicp)
-
-# The simulator's picture generator for docs/environments.md (docs/img/env_*.png, needs gnuplot).
-if(TARGET robicp_study)
-  add_executable(render_environments study/tools/render_environments.cpp)
-  target_link_libraries(render_environments PRIVATE robicp_study)
-  target_compile_options(render_environments PRIVATE -Wall -Wextra)
-endif()

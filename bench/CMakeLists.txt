@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 foreach(b bench_register bench_stages)
   add_executable(${b} ${b}.cpp)
-  target_link_libraries(${b} PRIVATE robicp benchmark::benchmark)
+  target_link_libraries(${b} PRIVATE robicp robicp_datasets benchmark::benchmark)
   target_compile_definitions(${b} PRIVATE ROBICP_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 endforeach()
 

@@ -4,9 +4,9 @@
 
 #include <memory>
 
+#include "robicp/datasets/perturbation.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/pipeline/config.hpp"
-#include "robicp/util/perturbation.hpp"
 
 using namespace robicp;
 

@@ -2,12 +2,12 @@
 // Run: build/bench/bench_stages
 #include <benchmark/benchmark.h>
 
+#include "robicp/datasets/perturbation.hpp"
 #include "robicp/filters/surface_normal.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/matching/kdtree.hpp"
 #include "robicp/minimizers/point_to_plane.hpp"
 #include "robicp/outliers/scale.hpp"
-#include "robicp/util/perturbation.hpp"
 #include "robicp/util/random.hpp"
 
 using namespace robicp;

@@ -5,15 +5,15 @@
 #include <filesystem>
 #include <fstream>
 
+#include "robicp/datasets/kitti_sequence.hpp"
+#include "robicp/datasets/perturbation.hpp"
+#include "robicp/datasets/pose_files.hpp"
+#include "robicp/datasets/sim/simulated_dataset.hpp"
 #include "robicp/error.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/mapping/defaults.hpp"
 #include "robicp/mapping/mapper.hpp"
 #include "robicp/mapping/trajectory.hpp"
-#include "robicp/study/datasets/kitti_sequence.hpp"
-#include "robicp/study/datasets/pose_files.hpp"
-#include "robicp/study/sim/simulated_dataset.hpp"
-#include "robicp/util/perturbation.hpp"
 #include "robicp/util/random.hpp"
 #include "support/test_support.hpp"
 

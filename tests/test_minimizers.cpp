@@ -6,7 +6,8 @@
 #include <cstdio>
 #include <numeric>
 
-#include "robicp/minimizers/observable_solve.hpp"
+#include "../src/minimizers/observable_solve.hpp"
+#include "../src/minimizers/point_to_plane_system.hpp"
 #include "robicp/minimizers/point_to_plane.hpp"
 #include "robicp/minimizers/point_to_point.hpp"
 #include "robicp/util/random.hpp"

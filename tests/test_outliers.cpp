@@ -13,14 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "../src/outliers/select.hpp"
 #include "robicp/outliers/hard_filters.hpp"
 #include "robicp/outliers/outlier_filter.hpp"
-#include "robicp/outliers/paper_filters.hpp"
 #include "robicp/outliers/robust_filter.hpp"
 #include "robicp/outliers/scale.hpp"
 #include "robicp/outliers/trimming.hpp"
 #include "robicp/outliers/weights.hpp"
-#include "../src/outliers/select.hpp"
+#include "robicp/pipeline/presets.hpp"
 #include "robicp/util/random.hpp"
 
 namespace robicp {

@@ -7,14 +7,14 @@
 #include <set>
 #include <sstream>
 
+#include "robicp/datasets/derived_pair.hpp"
+#include "robicp/datasets/eth.hpp"
+#include "robicp/datasets/overlap.hpp"
+#include "robicp/datasets/pairs.hpp"
+#include "robicp/datasets/pose_files.hpp"
+#include "robicp/datasets/scan_list.hpp"
 #include "robicp/error.hpp"
 #include "robicp/io/io.hpp"
-#include "robicp/study/datasets/derived_pair.hpp"
-#include "robicp/study/datasets/eth.hpp"
-#include "robicp/study/datasets/pose_files.hpp"
-#include "robicp/study/datasets/scan_list.hpp"
-#include "robicp/study/overlap.hpp"
-#include "robicp/study/pairs.hpp"
 #include "robicp/util/random.hpp"
 #include "support/test_support.hpp"
 

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "robicp/datasets/sim/simulated_dataset.hpp"
 #include "robicp/error.hpp"
 #include "robicp/matching/kdtree.hpp"
-#include "robicp/study/sim/simulated_dataset.hpp"
 
 namespace robicp::study::sim {
 namespace {

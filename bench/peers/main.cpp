@@ -16,7 +16,7 @@
 #include <sstream>
 
 #include "peers.hpp"
-#include "robicp/util/perturbation.hpp"
+#include "robicp/datasets/perturbation.hpp"
 #include "robicp/util/random.hpp"
 #include "table.hpp"
 

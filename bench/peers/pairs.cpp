@@ -1,10 +1,10 @@
 // The benchmark's pairs: derived pairs cut from real sample scans (exact truth), and simulated pairs from
 // each of the paper's three environment types, a few poses apart.
 #include "peers.hpp"
+#include "robicp/datasets/derived_pair.hpp"
+#include "robicp/datasets/pairs.hpp"
+#include "robicp/datasets/sim/simulated_dataset.hpp"
 #include "robicp/io/io.hpp"
-#include "robicp/study/datasets/derived_pair.hpp"
-#include "robicp/study/pairs.hpp"
-#include "robicp/study/sim/simulated_dataset.hpp"
 #include "robicp/util/random.hpp"
 
 namespace peers {

@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "peers.hpp"
-#include "robicp/outliers/paper_filters.hpp"
 #include "robicp/pipeline/config.hpp"
+#include "robicp/pipeline/presets.hpp"
 
 namespace peers {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "robicp/study/report/gnuplot.hpp"
+#include "robicp/support/gnuplot.hpp"
 
 namespace robicp::mapping {
 
@@ -18,7 +18,6 @@ void block(std::ostringstream& out, const Run& r) {
 
 void plot_trajectories(const std::string& png, const std::vector<Run>& runs, const Run* reference,
                        const std::string& title) {
-  using study::report::quoted;
   namespace fs = std::filesystem;
   const fs::path out(png);
   const std::string stem = (out.parent_path() / out.stem()).string();
@@ -28,9 +27,9 @@ void plot_trajectories(const std::string& png, const std::vector<Run>& runs, con
   if (reference) all.push_back(reference);
   for (const Run& r : runs) all.push_back(&r);
   for (const Run* r : all) block(data, *r);
-  study::report::write_text(stem + ".dat", data.str());
+  write_text(stem + ".dat", data.str());
 
-  const study::report::Gnuplot gp;
+  const Gnuplot gp;
   gp.check_available();
   script << "set terminal " << gp.png_terminal() << " size 1200,800 font ',10'\n"
          << "set output " << quoted(out.filename().string()) << "\n"
@@ -46,7 +45,7 @@ void plot_trajectories(const std::string& png, const std::vector<Run>& runs, con
            << " with points pt 6 ps 2 " << style << " notitle";
   }
   script << "\n";
-  study::report::write_text(stem + ".gp", script.str());
+  write_text(stem + ".gp", script.str());
   gp.run(stem + ".gp");
 }
 

@@ -1,10 +1,10 @@
 #include "robicp/mapping/sequence.hpp"
 
+#include "robicp/datasets/eth.hpp"
+#include "robicp/datasets/kitti_sequence.hpp"
+#include "robicp/datasets/scan_list.hpp"
+#include "robicp/datasets/sim/simulated_dataset.hpp"
 #include "robicp/error.hpp"
-#include "robicp/study/datasets/eth.hpp"
-#include "robicp/study/datasets/kitti_sequence.hpp"
-#include "robicp/study/datasets/scan_list.hpp"
-#include "robicp/study/sim/simulated_dataset.hpp"
 
 namespace robicp::mapping {
 

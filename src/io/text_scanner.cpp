@@ -16,14 +16,8 @@ inline bool is_space(char c) {
          (c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\v' || c == '\f');
 }
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
-  return s;
-}
-}  // namespace
-
-bool parse_float(std::string_view t, float& out) {
+template <class Real>
+bool parse_real(std::string_view t, Real& out) {
   if (!t.empty() && t.front() == '+') {
     t.remove_prefix(1);
     if (!t.empty() && (t.front() == '-' || t.front() == '+')) return false;
@@ -37,11 +31,21 @@ bool parse_float(std::string_view t, float& out) {
     char buf[128];
     std::memcpy(buf, t.data(), t.size());
     buf[t.size()] = '\0';
-    out = static_cast<float>(std::strtod(buf, nullptr));
+    out = static_cast<Real>(std::strtod(buf, nullptr));
     return true;
   }
   return r.ec == std::errc();
 }
+}  // namespace
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+bool parse_float(std::string_view t, float& out) { return parse_real(t, out); }
+bool parse_double(std::string_view t, double& out) { return parse_real(t, out); }
 
 bool parse_uint(std::string_view t, std::uint64_t& out) {
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);

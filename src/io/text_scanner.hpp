@@ -12,6 +12,10 @@ namespace robicp::io_detail {
 // Whole token must be a number; accepts a leading '+', nan and inf; out-of-range values become inf or 0.
 bool parse_float(std::string_view token, float& out);
 bool parse_uint(std::string_view token, std::uint64_t& out);
+// As parse_float, in double precision (pose files, overlap matrices).
+bool parse_double(std::string_view token, double& out);
+// Without the blanks (' ', '\t', '\r', '\v', '\f') at either end.
+std::string_view trim(std::string_view s);
 // "'token'" (shortened if long) or "end of file" when empty, for messages.
 std::string quote(std::string_view token);
 // Shortest text that reads back to the same float (std::to_chars).

@@ -1,6 +1,6 @@
 // Eigen-analysis of the 6x6 normal equations and the solve restricted to their observable subspace
 // (solution remapping, Zhang, Kaess & Singh 2016).
-#include "robicp/minimizers/observable_solve.hpp"
+#include "observable_solve.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>

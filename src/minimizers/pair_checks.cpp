@@ -1,5 +1,5 @@
 // Consistency checks of the matched pairs handed to an error minimizer.
-#include "robicp/minimizers/pair_checks.hpp"
+#include "pair_checks.hpp"
 
 #include <algorithm>
 #include <climits>

@@ -1,8 +1,8 @@
 // PointToPlaneErrorMinimizer: one Gauss-Newton step of sum w (n . (R p + t - q))^2 (Chen & Medioni 1992).
 #include "robicp/minimizers/point_to_plane.hpp"
 
+#include "observable_solve.hpp"
 #include "robicp/error.hpp"
-#include "robicp/minimizers/observable_solve.hpp"
 
 namespace robicp {
 

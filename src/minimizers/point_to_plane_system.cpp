@@ -1,12 +1,12 @@
 // One-pass accumulation of the point-to-plane normal equations (Chen & Medioni 1992), the ICP hot path.
-#include "robicp/minimizers/point_to_plane_system.hpp"
+#include "point_to_plane_system.hpp"
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
 
+#include "pair_checks.hpp"
 #include "robicp/error.hpp"
-#include "robicp/minimizers/pair_checks.hpp"
 
 // GCC/Clang only (vector extensions, target attributes), like the rest of the build.
 #define ROBICP_ALWAYS_INLINE inline __attribute__((always_inline))

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "robicp/minimizers/observable_solve.hpp"
-#include "robicp/minimizers/pair_checks.hpp"
+#include "observable_solve.hpp"
+#include "pair_checks.hpp"
 
 namespace robicp {
 

@@ -3,16 +3,16 @@
 #include <cmath>
 #include <sstream>
 
+#include "robicp/datasets/derived_pair.hpp"
+#include "robicp/datasets/eth.hpp"
+#include "robicp/datasets/overlap.hpp"
+#include "robicp/datasets/pairs.hpp"
+#include "robicp/datasets/perturbation.hpp"
+#include "robicp/datasets/scan_list.hpp"
+#include "robicp/datasets/sim/simulated_dataset.hpp"
 #include "robicp/error.hpp"
 #include "robicp/io/io.hpp"
-#include "robicp/outliers/paper_filters.hpp"
-#include "robicp/study/datasets/derived_pair.hpp"
-#include "robicp/study/datasets/eth.hpp"
-#include "robicp/study/datasets/scan_list.hpp"
-#include "robicp/study/overlap.hpp"
-#include "robicp/study/pairs.hpp"
-#include "robicp/study/sim/simulated_dataset.hpp"
-#include "robicp/util/perturbation.hpp"
+#include "robicp/pipeline/presets.hpp"
 #include "robicp/util/random.hpp"
 
 namespace robicp::study {

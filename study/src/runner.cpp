@@ -8,14 +8,14 @@
 #include <mutex>
 #include <thread>
 
+#include "robicp/datasets/perturbation.hpp"
 #include "robicp/error.hpp"
-#include "robicp/outliers/paper_filters.hpp"
 #include "robicp/pipeline/config.hpp"
+#include "robicp/pipeline/presets.hpp"
 #include "robicp/study/cluster/plan_file.hpp"
-#include "robicp/study/progress.hpp"
 #include "robicp/study/results_db.hpp"
+#include "robicp/support/progress.hpp"
 #include "robicp/util/memory.hpp"
-#include "robicp/util/perturbation.hpp"
 #include "robicp/util/random.hpp"
 
 namespace robicp::study {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "robicp/util/perturbation.hpp"
+#include "robicp/datasets/perturbation.hpp"
 #include "robicp/util/random.hpp"
 
 namespace robicp::test {

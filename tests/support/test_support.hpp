@@ -5,7 +5,7 @@
 #include <string>
 
 #include "robicp/cloud.hpp"
-#include "robicp/util/perturbation.hpp"  // translation_error, rotation_error: the study's own measures
+#include "robicp/datasets/perturbation.hpp"  // translation_error, rotation_error: the study's own measures
 
 namespace robicp::test {
 

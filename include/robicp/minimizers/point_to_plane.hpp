@@ -3,7 +3,6 @@
 #include <memory>
 
 #include "robicp/minimizers/error_minimizer.hpp"
-#include "robicp/minimizers/point_to_plane_system.hpp"
 
 namespace robicp {
 
@@ -23,9 +22,5 @@ class PointToPlaneErrorMinimizer : public ErrorMinimizer {
   bool force2D_, force4DOF_;
   double threshold_;
 };
-
-// Rigid delta from (omega, t) about `centre`: p -> centre + exp([omega]x) (p - centre) + t, with the
-// axis-angle exponential; its first-order expansion is the linearised step p + omega x (p - centre) + t.
-Eigen::Isometry3d twist_to_delta(const Vector6d& x, const Eigen::Vector3d& centre);
 
 }  // namespace robicp

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "robicp/error.hpp"
-#include "robicp/outliers/paper_filters.hpp"
+#include "robicp/pipeline/presets.hpp"
 
 namespace robicp::study::report {
 

@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "robicp/error.hpp"
-#include "robicp/outliers/paper_filters.hpp"
+#include "robicp/pipeline/presets.hpp"
 #include "robicp/study/report/aggregate.hpp"
 #include "robicp/study/report/figures.hpp"
-#include "robicp/study/report/gnuplot.hpp"
+#include "robicp/support/gnuplot.hpp"
 #include "robicp/study/report/table.hpp"
 #include "robicp/study/report/toy.hpp"
 #include "robicp/study/results_db.hpp"

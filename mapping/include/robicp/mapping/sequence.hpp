@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "robicp/study/dataset.hpp"
+#include "robicp/datasets/dataset.hpp"
 
 namespace robicp::mapping {
 

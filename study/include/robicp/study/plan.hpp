@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "robicp/study/dataset.hpp"
+#include "robicp/datasets/dataset.hpp"
 #include "robicp/study/grid.hpp"
 
 namespace robicp::study {

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "robicp/study/report/aggregate.hpp"
-#include "robicp/study/report/gnuplot.hpp"
 #include "robicp/study/report/toy.hpp"
+#include "robicp/support/gnuplot.hpp"
 
 namespace robicp::study::report {
 
