@@ -128,17 +128,73 @@ std::vector<Slot> slots(const peers::RobicpRunner& r, const std::vector<std::uni
   return out;
 }
 
+peers::PeerSettings settings_of(const Options& o) {
+  peers::PeerSettings settings;
+  settings.max_correspondence = o.max_correspondence;
+  settings.min_diff_translation = o.min_diff_translation;
+  settings.min_diff_rotation = o.min_diff_rotation;
+  settings.matched_stop = o.matched_stop;
+  return settings;
+}
+
+// Every row of the table from each perturbed start of pair p (seeds derived from o.seed and p): one Record
+// each, and one line of registrations.csv.
+void run_pair(const Options& o, const peers::Pair& pair, size_t p, peers::RobicpRunner& robicp,
+              const std::vector<std::unique_ptr<peers::Peer>>& peer_list, const std::vector<Slot>& table,
+              const std::vector<peers::Method>& methods, std::vector<peers::Record>& records, std::ostream& raw) {
+  const std::uint64_t pseed = robicp::derive_seed(o.seed, 1000 + p);
+  const robicp::Matrix3Xf ref = robicp.set_reference(pair.reference, robicp::derive_seed(pseed, 1));
+  for (auto& peer : peer_list) peer->set_reference(ref, o.robicp_normals ? &robicp.reference_normals() : nullptr);
+  std::fprintf(stderr, "%s %s: overlap %.2f, reference %ld points\n", pair.type.c_str(), pair.name.c_str(),
+               pair.overlap, static_cast<long>(ref.cols()));
+  for (int s = 0; s < o.starts; ++s) {
+    const Eigen::Isometry3d initial =
+        pair.truth * robicp::random_perturbation(robicp::derive_seed(pseed, 10 + static_cast<std::uint64_t>(s)));
+    double filter_seconds = 0;
+    const robicp::PointCloud reading =
+        robicp.filter_reading(pair.reading, robicp::derive_seed(pseed, 100000 + static_cast<std::uint64_t>(s)),
+                              &filter_seconds);
+    for (size_t row = 0; row < table.size(); ++row) {
+      const Slot& sl = table[row];
+      const peers::Outcome out = sl.library == 0 ? robicp.align(sl.method, reading, initial)
+                                                 : peer_list[sl.library - 1]->align(sl.method, reading.points, initial);
+      peers::Record r{row, p * static_cast<size_t>(o.starts) + static_cast<size_t>(s), robicp::translation_error(pair.truth, out.transform),
+                      robicp::rotation_error(pair.truth, out.transform), out.seconds,
+                      sl.library == 0 ? filter_seconds : 0.0, out.iterations};
+      records.push_back(r);
+      raw << pair.type << ",\"" << pair.name << "\"," << s << ",\"" << methods[row].family << "\","
+          << peers::label(methods[row]) << "," << r.dt << "," << r.dtheta << "," << r.seconds << ","
+          << r.filter_seconds << "," << r.iterations << "\n";
+    }
+  }
+}
+
+// Per pair type, in order: its Markdown and CSV tables in o.out (with the peers' unmatched notes); all the
+// Markdown tables on stdout.
+void write_tables(const Options& o, const std::vector<peers::Method>& methods, const std::vector<std::string>& type_order,
+                  const std::map<std::string, std::vector<peers::Record>>& by_type,
+                  const std::vector<std::unique_ptr<peers::Peer>>& peer_list) {
+  std::string notes = "\nNot matched exactly:\n";
+  for (auto& peer : peer_list)
+    for (const std::string& n : peer->unmatched()) notes += "- " + n + "\n";
+  std::string all;
+  for (const std::string& type : type_order) {
+    const std::vector<peers::Row> rows = peers::summarise(methods, by_type.at(type));
+    const std::string md = peers::markdown(type, rows);
+    std::ofstream(o.out + "/" + type + ".md") << md << notes;
+    std::ofstream(o.out + "/" + type + ".csv") << peers::csv(rows);
+    all += md + "\n";
+  }
+  std::cout << all << notes;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
   setenv("OMP_NUM_THREADS", "1", 1);  // Open3D parallelises normals and correspondence search with OpenMP
   omp_set_num_threads(1);
   const Options o = parse(argc, argv);
-  peers::PeerSettings settings;
-  settings.max_correspondence = o.max_correspondence;
-  settings.min_diff_translation = o.min_diff_translation;
-  settings.min_diff_rotation = o.min_diff_rotation;
-  settings.matched_stop = o.matched_stop;
+  const peers::PeerSettings settings = settings_of(o);
   peers::RobicpRunner robicp(settings);
   std::vector<std::unique_ptr<peers::Peer>> peer_list;
   if (o.libraries.count("open3d")) peer_list.push_back(peers::make_open3d_peer(settings));
@@ -154,50 +210,12 @@ int main(int argc, char** argv) try {
   const auto t_begin = std::chrono::steady_clock::now();
   const std::vector<peers::Pair> pairs = peers::make_pairs(o.data, o.pairs, o.seed);
   for (size_t p = 0; p < pairs.size(); ++p) {
-    const peers::Pair& pair = pairs[p];
-    if (!by_type.count(pair.type)) type_order.push_back(pair.type);
-    auto& records = by_type[pair.type];
-    const std::uint64_t pseed = robicp::derive_seed(o.seed, 1000 + p);
-    const robicp::Matrix3Xf ref = robicp.set_reference(pair.reference, robicp::derive_seed(pseed, 1));
-    for (auto& peer : peer_list) peer->set_reference(ref, o.robicp_normals ? &robicp.reference_normals() : nullptr);
-    std::fprintf(stderr, "%s %s: overlap %.2f, reference %ld points\n", pair.type.c_str(), pair.name.c_str(),
-                 pair.overlap, static_cast<long>(ref.cols()));
-    for (int s = 0; s < o.starts; ++s) {
-      const Eigen::Isometry3d initial =
-          pair.truth * robicp::random_perturbation(robicp::derive_seed(pseed, 10 + static_cast<std::uint64_t>(s)));
-      double filter_seconds = 0;
-      const robicp::PointCloud reading =
-          robicp.filter_reading(pair.reading, robicp::derive_seed(pseed, 100000 + static_cast<std::uint64_t>(s)),
-                                &filter_seconds);
-      for (size_t row = 0; row < table.size(); ++row) {
-        const Slot& sl = table[row];
-        const peers::Outcome out = sl.library == 0 ? robicp.align(sl.method, reading, initial)
-                                                   : peer_list[sl.library - 1]->align(sl.method, reading.points, initial);
-        peers::Record r{row, p * static_cast<size_t>(o.starts) + static_cast<size_t>(s), robicp::translation_error(pair.truth, out.transform),
-                        robicp::rotation_error(pair.truth, out.transform), out.seconds,
-                        sl.library == 0 ? filter_seconds : 0.0, out.iterations};
-        records.push_back(r);
-        raw << pair.type << ",\"" << pair.name << "\"," << s << ",\"" << methods[row].family << "\","
-            << peers::label(methods[row]) << "," << r.dt << "," << r.dtheta << "," << r.seconds << ","
-            << r.filter_seconds << "," << r.iterations << "\n";
-      }
-    }
+    if (!by_type.count(pairs[p].type)) type_order.push_back(pairs[p].type);
+    run_pair(o, pairs[p], p, robicp, peer_list, table, methods, by_type[pairs[p].type], raw);
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count();
     std::fprintf(stderr, "  done pair %zu/%zu, %.0f s elapsed\n", p + 1, pairs.size(), el);
   }
-
-  std::string notes = "\nNot matched exactly:\n";
-  for (auto& peer : peer_list)
-    for (const std::string& n : peer->unmatched()) notes += "- " + n + "\n";
-  std::string all;
-  for (const std::string& type : type_order) {
-    const std::vector<peers::Row> rows = peers::summarise(methods, by_type[type]);
-    const std::string md = peers::markdown(type, rows);
-    std::ofstream(o.out + "/" + type + ".md") << md << notes;
-    std::ofstream(o.out + "/" + type + ".csv") << peers::csv(rows);
-    all += md + "\n";
-  }
-  std::cout << all << notes;
+  write_tables(o, methods, type_order, by_type, peer_list);
   return 0;
 } catch (const std::exception& e) {
   std::cerr << "peers: " << e.what() << "\n";

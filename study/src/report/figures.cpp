@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "robicp/study/report/table.hpp"
 
@@ -55,14 +56,9 @@ std::string parameter_label(const std::string& f) {
   return log_sampled(f) ? "k" : "parameter";
 }
 
-// Fig. 2 (paper: "Influence of the parameter's value on the translation registration accuracy").
-std::string plot_fig2(const Table3& t, const std::string& dir, const Gnuplot& g) {
-  std::vector<const FilterResult*> panels;
-  for (const auto& f : t.filters)
-    if (f.parametrized) panels.push_back(&f);
-  if (panels.empty()) return "";
-
-  // Data: per panel, block 2i the all-environment curve, block 2i+1 the environments' best parameters.
+namespace {
+// Per panel, block 2i the all-environment curve, block 2i+1 the environments' best parameters.
+std::string fig2_data(const Table3& t, const std::vector<const FilterResult*>& panels) {
   std::ostringstream dat;
   for (const FilterResult* f : panels) {
     dat << "# " << f->filter << ": parameter, median dt (mm), count, in the flat valley\n";
@@ -79,8 +75,11 @@ std::string plot_fig2(const Table3& t, const std::string& dir, const Gnuplot& g)
     }
     dat << "\n\n";
   }
-  write_text(path_in(dir, "fig2_parameters.dat"), dat.str());
-  // One y range for every panel, so filters compare at a glance (the paper's Fig. 2 shares its axis).
+  return dat.str();
+}
+
+// One y range (mm) for every panel, so filters compare at a glance (the paper's Fig. 2 shares its axis).
+std::pair<double, double> fig2_yrange(const Table3& t, const std::vector<const FilterResult*>& panels) {
   double ylo = std::numeric_limits<double>::infinity(), yhi = 0;
   const auto extend = [&](double m) {
     if (std::isfinite(m)) ylo = std::min(ylo, floored(m * 1000)), yhi = std::max(yhi, floored(m * 1000));
@@ -92,6 +91,55 @@ std::string plot_fig2(const Table3& t, const std::string& dir, const Gnuplot& g)
   if (!(yhi > 0)) ylo = 1, yhi = 10;
   ylo /= 1.5;
   yhi *= 1.5;
+  return {ylo, yhi};
+}
+
+// Panel i of a cols x rows grid, each h x w of the canvas, above the legend's strip.
+void fig2_panel(std::ostringstream& gp, const Table3& t, const FilterResult& f, std::size_t i, int cols, int rows,
+                double w, double h, double legend) {
+  const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
+  gp << "set origin " << num(c * w) << ',' << num(legend + (rows - 1 - r) * h) << "\nset size " << num(w) << ','
+     << num(h) << "\nset title " << quoted(f.filter) << "\nset xlabel " << quoted(parameter_label(f.filter)) << '\n'
+     << (log_sampled(f.filter) ? "set logscale x\nset format x '10^{%L}'\n" : "unset logscale x\nset format x '%g'\n")
+     << "unset object 1\n";
+  if (!f.valley.empty)
+    gp << "set object 1 rect from " << num(f.valley.lo) << ", graph 0 to " << num(f.valley.hi)
+       << ", graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder\n";
+  gp << "plot 'fig2_parameters.dat' index " << 2 * i << " using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index " << 2 * i
+     << " using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f'"
+     << hline(t.l1_all_dt * 1000, "#ff7f0e", "") << hline(t.l2_all_dt * 1000, "#7f7f7f", "");
+  // Nested sizes, so environments with the same best parameter stay visible.
+  for (std::size_t e = 0; e < t.environments.size(); ++e)
+    gp << ", '' index " << 2 * i + 1 << " using 1:($3 == " << e << " ? $2 : NaN) with points pt " << 4 + 2 * e
+       << " ps " << 1.8 + 0.6 * e << " lw 2 lc rgb '" << env_colour(e) << "'";
+  gp << '\n';
+}
+
+// The shared legend: an empty plot whose only content is the key.
+void fig2_legend(std::ostringstream& gp, const Table3& t, double legend) {
+  gp << "set origin 0,0\nset size 1," << num(legend) << "\nunset title\nunset xlabel\nunset ylabel\nunset logscale\n"
+     << "unset object 1\nunset border\nunset tics\nunset grid\nset xrange [0:1]\nset yrange [0:1]\n"
+     << "set key on horizontal center center samplen 4 width 2 font 'Sans,10'\n"
+     << "plot NaN with linespoints pt 7 lw 1.5 lc rgb 'black' title 'median, all environments'"
+     << ", NaN with lines dt 2 lw 2 lc rgb '#ff7f0e' title 'L1'"
+     << ", NaN with lines dt 2 lw 2 lc rgb '#7f7f7f' title 'L2'"
+     << ", NaN with boxes fs solid 1.0 lc rgb '#d8eed8' title 'flat valley (below L1)'"
+     << ", NaN with points pt 7 ps 1.2 lc rgb '#2ca25f' title 'in the valley'";
+  for (std::size_t e = 0; e < t.environments.size(); ++e)
+    gp << ", NaN with points pt " << 4 + 2 * e << " ps " << 1.8 + 0.6 * e << " lw 2 lc rgb '" << env_colour(e) << "' title "
+       << quoted(t.environments[e] + " best");
+  gp << "\nunset multiplot\n";
+}
+}  // namespace
+
+// Fig. 2 (paper: "Influence of the parameter's value on the translation registration accuracy").
+std::string plot_fig2(const Table3& t, const std::string& dir, const Gnuplot& g) {
+  std::vector<const FilterResult*> panels;
+  for (const auto& f : t.filters)
+    if (f.parametrized) panels.push_back(&f);
+  if (panels.empty()) return "";
+  write_text(path_in(dir, "fig2_parameters.dat"), fig2_data(t, panels));
+  const auto [ylo, yhi] = fig2_yrange(t, panels);
 
   const int cols = std::min<int>(4, static_cast<int>(panels.size()));
   const int rows = (static_cast<int>(panels.size()) + cols - 1) / cols;
@@ -106,38 +154,8 @@ std::string plot_fig2(const Table3& t, const std::string& dir, const Gnuplot& g)
      << "set logscale y\nset yrange [" << num(ylo) << ':' << num(yhi) << "]\nset grid xtics ytics mytics lc rgb '#dddddd'\n"
      << "set ylabel 'median |Δt| (mm)'\nset key off\n"
      << "set lmargin 9\nset rmargin 3\nset bmargin 3.5\nset tmargin 1.8\n";
-  for (std::size_t i = 0; i < panels.size(); ++i) {
-    const FilterResult& f = *panels[i];
-    const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
-    gp << "set origin " << num(c * w) << ',' << num(legend + (rows - 1 - r) * h) << "\nset size " << num(w) << ','
-       << num(h) << "\nset title " << quoted(f.filter) << "\nset xlabel " << quoted(parameter_label(f.filter)) << '\n'
-       << (log_sampled(f.filter) ? "set logscale x\nset format x '10^{%L}'\n" : "unset logscale x\nset format x '%g'\n")
-       << "unset object 1\n";
-    if (!f.valley.empty)
-      gp << "set object 1 rect from " << num(f.valley.lo) << ", graph 0 to " << num(f.valley.hi)
-         << ", graph 1 behind fc rgb '#d8eed8' fs solid 1.0 noborder\n";
-    gp << "plot 'fig2_parameters.dat' index " << 2 * i << " using 1:2 with linespoints pt 7 ps 0.5 lw 1.5 lc rgb 'black', '' index " << 2 * i
-       << " using 1:($4 > 0 ? $2 : NaN) with points pt 7 ps 1.2 lc rgb '#2ca25f'"
-       << hline(t.l1_all_dt * 1000, "#ff7f0e", "") << hline(t.l2_all_dt * 1000, "#7f7f7f", "");
-    // Nested sizes, so environments with the same best parameter stay visible.
-    for (std::size_t e = 0; e < t.environments.size(); ++e)
-      gp << ", '' index " << 2 * i + 1 << " using 1:($3 == " << e << " ? $2 : NaN) with points pt " << 4 + 2 * e
-         << " ps " << 1.8 + 0.6 * e << " lw 2 lc rgb '" << env_colour(e) << "'";
-    gp << '\n';
-  }
-  // The shared legend: an empty plot whose only content is the key.
-  gp << "set origin 0,0\nset size 1," << num(legend) << "\nunset title\nunset xlabel\nunset ylabel\nunset logscale\n"
-     << "unset object 1\nunset border\nunset tics\nunset grid\nset xrange [0:1]\nset yrange [0:1]\n"
-     << "set key on horizontal center center samplen 4 width 2 font 'Sans,10'\n"
-     << "plot NaN with linespoints pt 7 lw 1.5 lc rgb 'black' title 'median, all environments'"
-     << ", NaN with lines dt 2 lw 2 lc rgb '#ff7f0e' title 'L1'"
-     << ", NaN with lines dt 2 lw 2 lc rgb '#7f7f7f' title 'L2'"
-     << ", NaN with boxes fs solid 1.0 lc rgb '#d8eed8' title 'flat valley (below L1)'"
-     << ", NaN with points pt 7 ps 1.2 lc rgb '#2ca25f' title 'in the valley'";
-  for (std::size_t e = 0; e < t.environments.size(); ++e)
-    gp << ", NaN with points pt " << 4 + 2 * e << " ps " << 1.8 + 0.6 * e << " lw 2 lc rgb '" << env_colour(e) << "' title "
-       << quoted(t.environments[e] + " best");
-  gp << "\nunset multiplot\n";
+  for (std::size_t i = 0; i < panels.size(); ++i) fig2_panel(gp, t, *panels[i], i, cols, rows, w, h, legend);
+  fig2_legend(gp, t, legend);
   const std::string script = path_in(dir, "fig2_parameters.gp");
   write_text(script, gp.str());
   g.run(script);

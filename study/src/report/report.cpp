@@ -10,10 +10,10 @@
 #include "robicp/pipeline/presets.hpp"
 #include "robicp/study/report/aggregate.hpp"
 #include "robicp/study/report/figures.hpp"
-#include "robicp/support/gnuplot.hpp"
 #include "robicp/study/report/table.hpp"
 #include "robicp/study/report/toy.hpp"
 #include "robicp/study/results_db.hpp"
+#include "robicp/support/gnuplot.hpp"
 
 namespace robicp::study::report {
 
@@ -88,6 +88,67 @@ std::vector<std::pair<std::string, double>> toy_filters() {
   for (const auto& name : paper_filter_names()) out.emplace_back(name, paper_parameter(name));
   return out;
 }
+
+// The final registration of Fig. 1: Cauchy MAD, robust in the paper and its choice for the mapping test.
+constexpr const char* kFinalFilter = "Cauchy MAD";
+
+struct Figures {
+  std::string fig2, fig3, fig1;  // file names, "" when not drawn
+};
+
+Figures plot_figures(const Table3& t, const std::vector<Distribution>& dist, const ReportOptions& o,
+                     const Gnuplot& g, std::ostream& log) {
+  Figures f;
+  f.fig2 = plot_fig2(t, o.out, g);
+  log << "report: Fig. 2 " << (f.fig2.empty() ? "skipped (no parametrized filter)" : "written") << "\n";
+  f.fig3 = plot_fig3(t, dist, o.out, g);
+  log << "report: Fig. 3 written\n";
+  Toy toy = make_toy(o.toy_seed);
+  const std::pair<std::string, double> final_filter{kFinalFilter, paper_parameter(kFinalFilter)};
+  register_toy(toy, final_filter.first, final_filter.second);
+  f.fig1 = plot_fig1(toy, final_filter, toy_filters(), o.out, g);
+  log << "report: Fig. 1 written\n";
+  return f;
+}
+
+// Table III and the flat valleys, in Markdown.
+std::string table3_section(const Table3& t) {
+  std::ostringstream md;
+  md << "\n## Table III: best parameters and their median translation errors\n\n" << table3_markdown(t)
+     << "\nThe parameter of smallest median translation error in each environment, and over all environments "
+        "(All). Median errors: the best filter of each column in **bold** (all of them on a tie at the printed "
+        "precision). Parameters: in **bold** if inside the filter's global flat valley (the parameters whose all-environment median error is below L1's, "
+     << format_mm(t.l1_all_dt) << " mm); All in **bold** if every environment's best parameter is in the valley, "
+        "the paper's robustness rule (column Robust).\n\nFlat valleys:\n\n";
+  for (const FilterResult& f : t.filters)
+    if (f.parametrized)
+      md << "- " << f.filter << ": "
+         << (f.valley.empty ? std::string("none (never below L1)")
+                            : "[" + format_parameter(f.valley.lo) + ", " + format_parameter(f.valley.hi) + "]")
+         << (f.robust ? ", robust" : "") << "\n";
+  return md.str();
+}
+
+// Figs. 2, 3 and 1 with their captions, in Markdown.
+std::string figure_sections(const Figures& f, std::uint64_t toy_seed) {
+  std::ostringstream md;
+  if (!f.fig2.empty())
+    md << "\n## Fig. 2: influence of the parameter\n\n![Fig. 2](" << f.fig2 << ")\n\n"
+       << "Median translation error over all environments and overlaps against each filter's parameter; L1 and L2 "
+          "dashed; the flat valley (below L1) shaded; each environment's best parameter marked on the curve.\n";
+  if (!f.fig3.empty())
+    md << "\n## Fig. 3: distribution of errors at the best parameters\n\n![Fig. 3](" << f.fig3 << ")\n\n"
+       << "For each environment, every filter at its best parameter in that environment (in parentheses): box from "
+          "the first to the third quartile, median line, whiskers at the 5th and 95th percentiles; log axes.\n";
+  md << "\n## Fig. 1: a 2D toy and the weight fields\n\n![Fig. 1](" << f.fig1 << ")\n\n"
+     << "Two overlapping noisy curves (seed " << toy_seed << "): the initial nearest-neighbour matches, the "
+        "registration with " << kFinalFilter << ", then the weight w(e) a reading point would get at each "
+        "position around the reference (Table I), normalised per panel (clamped at its 99th percentile, so L1's "
+        "infinite weight on the curve saturates). Scales from the toy's initial errors: MAD for the MAD filters, "
+        "1.9 median for Cauchy Berg (first iteration), 1 m otherwise. Parameters: the paper's Table III (All), "
+        "as the toy illustrates Table I rather than this data.\n";
+  return md.str();
+}
 }  // namespace
 
 ReportSummary write_report(const ReportOptions& o, std::ostream& log) {
@@ -112,18 +173,8 @@ ReportSummary write_report(const ReportOptions& o, std::ostream& log) {
   out("fig2_medians.csv", fig2_csv(t));
   out("fig3_distributions.csv", fig3_csv(dist));
   log << "report: tables written\n";
-
-  const std::string fig2 = plot_fig2(t, o.out, g);
-  log << "report: Fig. 2 " << (fig2.empty() ? "skipped (no parametrized filter)" : "written") << "\n";
-  const std::string fig3 = plot_fig3(t, dist, o.out, g);
-  log << "report: Fig. 3 written\n";
-  Toy toy = make_toy(o.toy_seed);
-  // The final registration with Cauchy MAD, robust in the paper and its choice for the mapping test.
-  const std::pair<std::string, double> final_filter{"Cauchy MAD", paper_parameter("Cauchy MAD")};
-  register_toy(toy, final_filter.first, final_filter.second);
-  const std::string fig1 = plot_fig1(toy, final_filter, toy_filters(), o.out, g);
-  log << "report: Fig. 1 written\n";
-  for (const auto& f : {fig2, fig3, fig1})
+  const Figures figs = plot_figures(t, dist, o, g, log);
+  for (const auto& f : {figs.fig2, figs.fig3, figs.fig1})
     if (!f.empty()) sum.files.push_back(f);
 
   std::ostringstream md;
@@ -135,33 +186,7 @@ ReportSummary write_report(const ReportOptions& o, std::ostream& log) {
     md << "\n## Partial data\n\n";
     for (const auto& n : sum.notes) md << "- " << n << "\n";
   }
-  md << "\n## Table III: best parameters and their median translation errors\n\n" << table3_markdown(t)
-     << "\nThe parameter of smallest median translation error in each environment, and over all environments "
-        "(All). Median errors: the best filter of each column in **bold** (all of them on a tie at the printed "
-        "precision). Parameters: in **bold** if inside the filter's global flat valley (the parameters whose all-environment median error is below L1's, "
-     << format_mm(t.l1_all_dt) << " mm); All in **bold** if every environment's best parameter is in the valley, "
-        "the paper's robustness rule (column Robust).\n\nFlat valleys:\n\n";
-  for (const FilterResult& f : t.filters)
-    if (f.parametrized)
-      md << "- " << f.filter << ": "
-         << (f.valley.empty ? std::string("none (never below L1)")
-                            : "[" + format_parameter(f.valley.lo) + ", " + format_parameter(f.valley.hi) + "]")
-         << (f.robust ? ", robust" : "") << "\n";
-  if (!fig2.empty())
-    md << "\n## Fig. 2: influence of the parameter\n\n![Fig. 2](" << fig2 << ")\n\n"
-       << "Median translation error over all environments and overlaps against each filter's parameter; L1 and L2 "
-          "dashed; the flat valley (below L1) shaded; each environment's best parameter marked on the curve.\n";
-  if (!fig3.empty())
-    md << "\n## Fig. 3: distribution of errors at the best parameters\n\n![Fig. 3](" << fig3 << ")\n\n"
-       << "For each environment, every filter at its best parameter in that environment (in parentheses): box from "
-          "the first to the third quartile, median line, whiskers at the 5th and 95th percentiles; log axes.\n";
-  md << "\n## Fig. 1: a 2D toy and the weight fields\n\n![Fig. 1](" << fig1 << ")\n\n"
-     << "Two overlapping noisy curves (seed " << o.toy_seed << "): the initial nearest-neighbour matches, the "
-        "registration with " << final_filter.first << ", then the weight w(e) a reading point would get at each "
-        "position around the reference (Table I), normalised per panel (clamped at its 99th percentile, so L1's "
-        "infinite weight on the curve saturates). Scales from the toy's initial errors: MAD for the MAD filters, "
-        "1.9 median for Cauchy Berg (first iteration), 1 m otherwise. Parameters: the paper's Table III (All), "
-        "as the toy illustrates Table I rather than this data.\n"
+  md << table3_section(t) << figure_sections(figs, o.toy_seed)
      << "\n## Data\n\n- [table3.csv](table3.csv): Table III, one line per filter and column\n"
         "- [fig2_medians.csv](fig2_medians.csv): every median curve (m, rad)\n"
         "- [fig3_distributions.csv](fig3_distributions.csv): Fig. 3's quantiles (mm, deg)\n"

@@ -33,19 +33,9 @@ std::string title_of(const std::string& f, double p) {
   const std::string symbol = f == "Cauchy Berg" ? "σ*" : f == "Max. Dist." ? "d" : f == "Trim" ? "f" : f == "Var. Trim." ? "λ" : "k";
   return f + ", " + symbol + " = " + format_parameter(p);
 }
-}  // namespace
 
-std::string plot_fig1(const Toy& toy, const std::pair<std::string, double>& final_filter,
-                      const std::vector<std::pair<std::string, double>>& filters, const std::string& dir,
-                      const Gnuplot& g) {
-  namespace fs = std::filesystem;
-  // The field's frame: the reference and the initial reading with a margin.
-  Eigen::Matrix2Xd all(2, toy.reference.cols() + toy.reading.cols());
-  all << toy.reference, toy.reading;
-  const Eigen::Vector2d margin(0.5, 0.9);
-  const Eigen::Vector2d lo = all.rowwise().minCoeff() - margin, hi = all.rowwise().maxCoeff() + margin;
-
-  // Block 0 reference, 1 initial reading, 2 initial matches (x y dx dy), 3 final reading.
+// Block 0 reference, 1 initial reading, 2 initial matches (x y dx dy), 3 final reading.
+std::string fig1_points(const Toy& toy) {
   std::ostringstream pts;
   pts << points_block(toy.reference) << points_block(toy.reading);
   for (Eigen::Index i = 0; i < toy.reading.cols(); ++i) {
@@ -53,9 +43,12 @@ std::string plot_fig1(const Toy& toy, const std::pair<std::string, double>& fina
     pts << a.x() << ' ' << a.y() << ' ' << b.x() - a.x() << ' ' << b.y() - a.y() << '\n';
   }
   pts << "\n\n" << points_block(toy.final_reading);
-  write_text((fs::path(dir) / "fig1_toy_points.dat").string(), pts.str());
+  return pts.str();
+}
 
-  // The fields: x y then one column of normalised weight per filter.
+// The weight fields on a kNx x kNy grid over [lo, hi]: x y then one column of normalised weight per filter.
+std::string fig1_fields(const Toy& toy, const std::vector<std::pair<std::string, double>>& filters,
+                        const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   std::vector<double> dist;
   for (int j = 0; j < kNy; ++j)
     for (int i = 0; i < kNx; ++i)
@@ -77,7 +70,22 @@ std::string plot_fig1(const Toy& toy, const std::pair<std::string, double>& fina
     }
     field << '\n';
   }
-  write_text((fs::path(dir) / "fig1_toy_fields.dat").string(), field.str());
+  return field.str();
+}
+}  // namespace
+
+std::string plot_fig1(const Toy& toy, const std::pair<std::string, double>& final_filter,
+                      const std::vector<std::pair<std::string, double>>& filters, const std::string& dir,
+                      const Gnuplot& g) {
+  namespace fs = std::filesystem;
+  // The field's frame: the reference and the initial reading with a margin.
+  Eigen::Matrix2Xd all(2, toy.reference.cols() + toy.reading.cols());
+  all << toy.reference, toy.reading;
+  const Eigen::Vector2d margin(0.5, 0.9);
+  const Eigen::Vector2d lo = all.rowwise().minCoeff() - margin, hi = all.rowwise().maxCoeff() + margin;
+
+  write_text((fs::path(dir) / "fig1_toy_points.dat").string(), fig1_points(toy));
+  write_text((fs::path(dir) / "fig1_toy_fields.dat").string(), fig1_fields(toy, filters, lo, hi));
 
   const int panels = 2 + static_cast<int>(filters.size()), cols = 4, rows = (panels + cols - 1) / cols;
   const double aspect = (hi.y() - lo.y()) / (hi.x() - lo.x());
