@@ -3,7 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PKGS=(g++ cmake ninja-build pkg-config libeigen3-dev libnanoflann-dev libyaml-cpp-dev libcli11-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev libtbb-dev gnuplot-nox)
+      libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev gnuplot-nox)
 missing=()
 for p in "${PKGS[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then
