@@ -75,14 +75,14 @@ void BM_RegisterReusedReference(benchmark::State& state, const std::string& name
   run(state, [&](std::uint64_t i) { return icp().align(icp().filter_reading(p.reading, i), *ref, start(i)); });
 }
 
-// The study's unit of work: reference and reading filtered, first matches shared (match_start) once per start;
+// The study's unit of work: reference and reading filtered, each start prepared once (prepare_start);
 // each benchmark iteration is one align, iterations 2.. of the loop, as every filter configuration runs them.
 void BM_AlignFromSharedStart(benchmark::State& state, const std::string& name) {
   const Pair& p = pair(name);
   const auto ref = icp().prepare_reference(p.reference);
   const PointCloud reading = icp().filter_reading(p.reading, 1);
-  std::vector<std::shared_ptr<const StartMatches>> starts;
-  for (std::uint64_t i = 0; i < 16; ++i) starts.push_back(icp().match_start(reading, *ref, start(i)));
+  std::vector<std::shared_ptr<const PreparedStart>> starts;
+  for (std::uint64_t i = 0; i < 16; ++i) starts.push_back(icp().prepare_start(reading, *ref, start(i)));
   run(state, [&](std::uint64_t i) { return icp().align(reading, *ref, start(i), starts[i % 16].get()); });
 }
 

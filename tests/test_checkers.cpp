@@ -80,9 +80,32 @@ TEST(DifferentialTransformationChecker, ConvergesAfterSmoothLengthSmallStepsAndN
   EXPECT_EQ(run.step(small), CheckStatus::Continue);  // window: big big small
   EXPECT_EQ(run.step(small), CheckStatus::Continue);  // window: big small small (mean still > 1e-3)
   EXPECT_EQ(run.step(small), CheckStatus::Converged);
-  ASSERT_EQ(run.state.deltas.size(), 7u);
-  EXPECT_NEAR(run.state.deltas[6].x(), 2e-4, 1e-12);
+  EXPECT_EQ(run.state.deltas.size(), 3);  // the window keeps smoothLength changes
+  EXPECT_NEAR(run.state.deltas.newest().x(), 2e-4, 1e-12);
   EXPECT_FALSE(run.state.message.empty());
+}
+
+// Over a long registration the window stays smoothLength long and averages the last changes only.
+TEST(DifferentialTransformationChecker, KeepsAFixedWindowOfTheLastChanges) {
+  const DifferentialTransformationChecker c(0.001, 0.001, 4);
+  Trace run(c);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(run.step(make_T({0, 0, 1}, 0.01, {0, 0, 0})), CheckStatus::Continue);
+  EXPECT_EQ(run.state.deltas.size(), 4);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(run.step(Eigen::Isometry3d::Identity()), CheckStatus::Continue);
+  EXPECT_NEAR(run.state.deltas.mean().x(), 0.01 / 4, 1e-12);
+  EXPECT_EQ(run.step(Eigen::Isometry3d::Identity()), CheckStatus::Converged);
+}
+
+// restart empties the window: smoothLength more iterations before it converges again.
+TEST(DifferentialTransformationChecker, RestartStartsTheWindowOver) {
+  const DifferentialTransformationChecker c(0.001, 0.001, 3);
+  Trace run(c);
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(run.step(Eigen::Isometry3d::Identity()), CheckStatus::Continue);
+  c.restart(run.state);
+  EXPECT_EQ(run.state.deltas.size(), 0);
+  EXPECT_EQ(run.state.iteration, 2);  // the count goes on
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(run.step(Eigen::Isometry3d::Identity()), CheckStatus::Continue);
+  EXPECT_EQ(run.step(Eigen::Isometry3d::Identity()), CheckStatus::Converged);
 }
 
 TEST(DifferentialTransformationChecker, NeedsSmoothLengthIterations) {
@@ -126,6 +149,25 @@ TEST(ErrorChangeTransformationChecker, ConvergesWhenBothStatisticsStopChanging) 
   EXPECT_EQ(step_with(run, 0.9 + 2e-6, 0.04 - 2e-6), CheckStatus::Continue);  // the fraction moves
   EXPECT_EQ(step_with(run, 0.9 + 2e-6, 0.04 - 2.5e-6), CheckStatus::Converged);
   EXPECT_NE(run.state.message.find("RMS distance"), std::string::npos) << run.state.message;
+}
+
+// restart forgets the previous statistics: the next iteration has nothing to compare with.
+TEST(ErrorChangeTransformationChecker, RestartForgetsThePreviousStatistics) {
+  const ErrorChangeTransformationChecker c(1e-6, 1e-6);
+  Trace run(c);
+  EXPECT_EQ(step_with(run, 0.9, 0.04), CheckStatus::Continue);
+  c.restart(run.state);
+  EXPECT_EQ(step_with(run, 0.9, 0.04), CheckStatus::Continue);
+  EXPECT_EQ(step_with(run, 0.9, 0.04), CheckStatus::Converged);
+}
+
+// Checkers that keep nothing between iterations have nothing to restart: the iteration cap goes on.
+TEST(CounterTransformationChecker, RestartKeepsTheCount) {
+  const CounterTransformationChecker c(3);
+  Trace run(c);
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(run.step(Eigen::Isometry3d::Identity()), CheckStatus::Continue);
+  c.restart(run.state);
+  EXPECT_EQ(run.step(Eigen::Isometry3d::Identity()), CheckStatus::MaxIterations);
 }
 
 TEST(ErrorChangeTransformationChecker, ThresholdsAreStrictAndFromTheRegistry) {

@@ -140,6 +140,32 @@ TEST(Icp, CoarseToFineScaleRefinesAfterTheFirstConvergence) {
   EXPECT_EQ(one_more.status, Status::MaxIterations);
 }
 
+// Counts the restarts the loop asks for, with the iteration each came after.
+class RestartRecorder : public TransformationChecker {
+ public:
+  explicit RestartRecorder(std::vector<int>& after) : after_(after) {}
+  std::string name() const override { return "RestartRecorder"; }
+  CheckStatus check(const Eigen::Isometry3d&, const Eigen::Isometry3d&, CheckerState&) const override {
+    return CheckStatus::Continue;
+  }
+  void restart(CheckerState& s) const override { after_.push_back(s.iteration); }
+
+ private:
+  std::vector<int>& after_;
+};
+
+// When coarse-to-fine filters switch, every checker is restarted through its own interface, once.
+TEST(Icp, RefiningRestartsEveryCheckerOnce) {
+  const OutlierPair p = make_outlier_pair(7);
+  Pipeline pipeline = synthetic_pipeline(
+      "RobustOutlierFilter: {robustFct: gm, tuning: 4.52, distanceType: point2plane, scaleDistance: coarseToFine}");
+  std::vector<int> after;
+  pipeline.checkers.push_back(std::make_shared<RestartRecorder>(after));
+  const Result r = Icp(pipeline)(p.reading, p.reference);
+  ASSERT_GT(r.refined_at, 0) << r.message;
+  EXPECT_EQ(after, std::vector<int>{r.refined_at});
+}
+
 // Records what the loop tells the checkers of each iteration's matches.
 class MatchRecorder : public TransformationChecker {
  public:
@@ -205,9 +231,8 @@ TEST(Icp, SameSeedSameResult) {
   EXPECT_EQ(a.iterations, b.iterations);
 }
 
-// A start's matches computed once and given to align change nothing, for several filters; another start's
-// are refused.
-TEST(Icp, SharedStartMatchesGiveTheSameResult) {
+// A start prepared once and given to align changes nothing, for several filters; another start's is refused.
+TEST(Icp, PreparedStartGivesTheSameResult) {
   PointCloud ref = make_room(15000, 3), read = make_room(15000, 4);
   read.normals.resize(3, 0);
   ref.normals.resize(3, 0);
@@ -215,7 +240,7 @@ TEST(Icp, SharedStartMatchesGiveTheSameResult) {
   const auto reference = base.prepare_reference(ref);
   const PointCloud reading = base.filter_reading(read);
   const Eigen::Isometry3d T0 = random_transform(9, 0.5, 15);
-  const auto start = base.match_start(reading, *reference, T0);
+  const auto start = base.prepare_start(reading, *reference, T0);
   for (const char* filter : {"RobustOutlierFilter: {robustFct: cauchy, tuning: 0.8, scaleEstimator: mad}",
                              "TrimmedDistOutlierFilter: {ratio: 0.7}", "MaxDistOutlierFilter: {maxDist: 0.3}"}) {
     Pipeline p = default_pipeline();

@@ -26,12 +26,9 @@ CheckStatus DifferentialTransformationChecker::check(const Eigen::Isometry3d& pr
     state.message = "the estimate is not finite";
     return CheckStatus::Failed;
   }
-  state.deltas.emplace_back(rotation_change(previous, current), translation_change(previous, current));
-  const long n = static_cast<long>(state.deltas.size());
-  if (n < smooth_) return CheckStatus::Continue;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (long i = n - smooth_; i < n; ++i) mean += state.deltas[static_cast<size_t>(i)];
-  mean /= static_cast<double>(smooth_);
+  state.deltas.push({rotation_change(previous, current), translation_change(previous, current)}, smooth_);
+  if (state.deltas.size() < smooth_) return CheckStatus::Continue;
+  const Eigen::Vector2d mean = state.deltas.mean();
   if (!(mean.x() < min_rot_ && mean.y() < min_trans_)) return CheckStatus::Continue;
   char buf[200];
   std::snprintf(buf, sizeof buf, "mean change over the last %ld iterations %.3g rad < %.3g and %.3g m < %.3g", smooth_,
@@ -39,5 +36,7 @@ CheckStatus DifferentialTransformationChecker::check(const Eigen::Isometry3d& pr
   state.message = buf;
   return CheckStatus::Converged;
 }
+
+void DifferentialTransformationChecker::restart(CheckerState& state) const { state.deltas.clear(); }
 
 }  // namespace robicp

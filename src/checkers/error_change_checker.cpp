@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "robicp/checkers/motion.hpp"
 
@@ -37,6 +38,10 @@ CheckStatus ErrorChangeTransformationChecker::check(const Eigen::Isometry3d& pre
                 change.x(), max_fitness_, change.y(), max_rmse_);
   state.message = buf;
   return CheckStatus::Converged;
+}
+
+void ErrorChangeTransformationChecker::restart(CheckerState& state) const {
+  state.last_statistics.setConstant(std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace robicp

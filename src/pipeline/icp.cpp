@@ -1,21 +1,15 @@
+// The ICP pipeline: the references, readings and starts it prepares, and the loop of Icp::align.
 #include "robicp/pipeline/icp.hpp"
 
-#include <chrono>
-#include <cmath>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
+#include "prepared_start.hpp"
+#include "registration.hpp"
 #include "robicp/error.hpp"
-#include "robicp/matching/tracked_knn.hpp"
 #include "robicp/util/memory.hpp"
 
 namespace robicp {
 
 namespace {
 constexpr int kMaxKnn = 64;  // matches per point (TrackedKnn's bound)
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Centroid of the finite points (zero if none): one NaN must not turn every centred point into NaN.
 Eigen::Vector3d finite_centroid(const Matrix3Xf& points) {
@@ -32,111 +26,6 @@ Eigen::Vector3d finite_centroid(const Matrix3Xf& points) {
 void run_filters(const DataFilterChain& filters, PointCloud& cloud, std::uint64_t seed) {
   Rng rng(seed);
   apply_filters(filters, cloud, rng);
-}
-
-// Buffers of one registration, sized once so the loop does not allocate.
-struct Workspace {
-  Matrix3Xf moved;                 // reading with the current estimate applied
-  std::vector<int> reading_ids, reference_ids;  // valid pairs
-  Eigen::ArrayXf p2p, p2plane, weights;         // per valid pair
-  std::vector<OutlierState> outlier_states;
-  std::vector<CheckerState> checker_states;
-};
-
-// Stage 2: the k nearest reference points of every moved reading point (knn, updated), as pairs within maxDist.
-void collect_pairs(const TrackedKnn& knn, Workspace& ws) {
-  const size_t most = static_cast<size_t>(ws.moved.cols()) * static_cast<size_t>(knn.k());
-  ws.reading_ids.resize(most);
-  ws.reference_ids.resize(most);
-  size_t m = 0;
-  for (Index i = 0; i < ws.moved.cols(); ++i) {
-    const int* ids = knn.ids(i);
-    for (int j = 0; j < knn.k(); ++j) {  // written always, kept if valid: no branch to mispredict
-      ws.reading_ids[m] = static_cast<int>(i);
-      ws.reference_ids[m] = ids[j];
-      m += ids[j] >= 0;
-    }
-  }
-  ws.reading_ids.resize(m);
-  ws.reference_ids.resize(m);
-}
-
-// x <- sqrt(x), 4 at a time where SSE2 is: exactly rounded as std::sqrt (Eigen's fast-math sqrt is not).
-void sqrt_in_place(Eigen::ArrayXf& x) {
-  Index i = 0;
-#if defined(__SSE2__)
-  for (; i + 4 <= x.size(); i += 4) _mm_storeu_ps(x.data() + i, _mm_sqrt_ps(_mm_loadu_ps(x.data() + i)));
-#endif
-  for (; i < x.size(); ++i) x[i] = std::sqrt(x[i]);
-}
-
-// Errors of the valid pairs: point-to-point always, point-to-plane when a filter asks for it.
-void compute_errors(const Reference& ref, bool point_to_plane, Workspace& ws) {
-  const Index m = static_cast<Index>(ws.reading_ids.size());
-  ws.p2p.resize(m);
-  if (point_to_plane) ws.p2plane.resize(m);
-  for (Index j = 0; j < m; ++j) {
-    const Eigen::Vector3f d = ws.moved.col(ws.reading_ids[j]) - ref.cloud.points.col(ws.reference_ids[j]);
-    ws.p2p[j] = d.squaredNorm();
-    if (point_to_plane) ws.p2plane[j] = std::abs(ref.cloud.normals.col(ws.reference_ids[j]).dot(d));
-  }
-  sqrt_in_place(ws.p2p);  // d.norm(), in SIMD: one square root at a time was 40 % of this loop (study)
-}
-
-// What the weights say in one pass: how many exceed FLT_MIN, whether one is positive, whether all are finite.
-struct WeightSummary {
-  Index kept = 0;
-  bool any_positive = false, finite = true;
-};
-WeightSummary summarize(const Eigen::ArrayXf& w) {
-  WeightSummary s;
-  for (Index i = 0; i < w.size(); ++i) {
-    s.kept += w[i] > std::numeric_limits<float>::min();
-    s.any_positive |= w[i] > 0;
-    s.finite &= std::isfinite(w[i]);
-  }
-  return s;
-}
-
-// `capped`: some checker said MaxIterations or Failed (a Converged of the same iteration outranks it).
-CheckStatus run_checkers(const std::vector<std::shared_ptr<const TransformationChecker>>& checkers,
-                         const Eigen::Isometry3d& prev, const Eigen::Isometry3d& cur, Workspace& ws,
-                         std::string& message, bool& capped) {
-  CheckStatus out = CheckStatus::Continue;
-  capped = false;
-  for (size_t c = 0; c < checkers.size(); ++c) {
-    CheckerState& st = ws.checker_states[c];
-    ++st.iteration;
-    const CheckStatus s = checkers[c]->check(prev, cur, st);
-    if (s == CheckStatus::Continue) continue;
-    capped |= s != CheckStatus::Converged;
-    // Failed beats Converged beats MaxIterations.
-    const auto rank = [](CheckStatus x) { return x == CheckStatus::Failed ? 3 : x == CheckStatus::Converged ? 2 : 1; };
-    if (out == CheckStatus::Continue || rank(s) > rank(out)) {
-      out = s;
-      message = checkers[c]->name() + (st.message.empty() ? "" : ": " + st.message);
-    }
-  }
-  return out;
-}
-
-// Coarse-to-fine filters switch once, at the first convergence; the convergence test then starts over
-// (the iteration counts go on). Returns whether any filter switched.
-bool refine_filters(const std::vector<std::shared_ptr<const OutlierFilter>>& filters, Workspace& ws) {
-  bool any = false;
-  for (size_t f = 0; f < filters.size(); ++f) {
-    OutlierState& st = ws.outlier_states[f];
-    if (!filters[f]->refines() || st.refined) continue;
-    st.refined = true;
-    st.scale = std::numeric_limits<double>::quiet_NaN();  // estimated afresh from the residuals
-    any = true;
-  }
-  if (any)
-    for (CheckerState& c : ws.checker_states) {
-      c.deltas.clear();
-      c.last_statistics.setConstant(std::numeric_limits<double>::quiet_NaN());
-    }
-  return any;
 }
 }  // namespace
 
@@ -201,29 +90,40 @@ Eigen::Isometry3d centred(const Eigen::Isometry3d& T, const Reference& ref) {
   const Eigen::Isometry3d centre(Eigen::Translation3d(ref.origin));
   return centre.inverse() * T * centre;
 }
+Eigen::Isometry3d uncentred(const Eigen::Isometry3d& T, const Reference& ref) {
+  const Eigen::Isometry3d centre(Eigen::Translation3d(ref.origin));
+  return centre * T * centre.inverse();
+}
 
-// `local` moved by T in float (the same rounding for match_start and align).
-void move(const Eigen::Isometry3d& T, const Matrix3Xf& local, Matrix3Xf& moved) {
-  const Eigen::Matrix3f R = T.linear().cast<float>();
-  const Eigen::Vector3f t = T.translation().cast<float>();
-  moved.noalias() = R * local;
-  moved.colwise() += t;
+void check_start(const PreparedStart& start, const PointCloud& reading, const Reference& ref,
+                 const Eigen::Isometry3d& initial, const MatcherOptions& matcher) {
+  if (start.reference != &ref || start.reading_points != reading.size() || start.initial != initial.matrix() ||
+      start.matcher.knn != matcher.knn || !(start.matcher.max_dist == matcher.max_dist))
+    throw Error("align: the start was prepared for another reading, reference, start or matcher");
+}
+
+// Why the loop stopped, from the checkers' verdict (a degenerate minimization's message stays unless it failed).
+void stop(const Verdict& v, Result& r) {
+  r.status = v.status == CheckStatus::Converged ? Status::Converged
+             : v.status == CheckStatus::Failed  ? Status::Failed
+                                                : Status::MaxIterations;
+  if (!r.degenerate || v.status == CheckStatus::Failed) r.message = v.why;
 }
 }  // namespace
 
-std::shared_ptr<const StartMatches> Icp::match_start(const PointCloud& reading, const Reference& ref,
-                                                     const Eigen::Isometry3d& initial) const {
+std::shared_ptr<const PreparedStart> Icp::prepare_start(const PointCloud& reading, const Reference& ref,
+                                                        const Eigen::Isometry3d& initial) const {
   return make_start(reading, ref, initial);
 }
 
-std::shared_ptr<StartMatches> Icp::make_start(const PointCloud& reading, const Reference& ref,
-                                              const Eigen::Isometry3d& initial) const {
+std::shared_ptr<PreparedStart> Icp::make_start(const PointCloud& reading, const Reference& ref,
+                                               const Eigen::Isometry3d& initial) const {
   const auto t0 = Clock::now();
   const int k = pipeline_.matcher.knn;
   // Per reading point: centred and moved copies, tracked neighbours, k pairs with ids, errors and weights.
   require_memory((64 + 48 * static_cast<std::uint64_t>(k)) * static_cast<std::uint64_t>(reading.size()),
                  "registering a reading of " + std::to_string(reading.size()) + " points", kSubsampleAdvice);
-  auto s = std::make_shared<StartMatches>(*ref.tree, k, pipeline_.matcher.max_dist);
+  auto s = std::make_shared<PreparedStart>(*ref.tree, k, pipeline_.matcher.max_dist);
   s->reference = &ref;
   s->reading_points = reading.size();
   s->initial = initial.matrix();
@@ -234,14 +134,15 @@ std::shared_ptr<StartMatches> Icp::make_start(const PointCloud& reading, const R
   for (Index j = 0; j < reading.size(); ++j)
     s->local.col(j) = (reading.points.col(order[static_cast<size_t>(j)]).cast<double>() - ref.origin).cast<float>();
   Matrix3Xf moved;
-  move(centred(initial, ref), s->local, moved);
+  move_points(centred(initial, ref), s->local, moved);
   s->knn.update(moved);
   s->seconds = since(t0);
   return s;
 }
 
+// The ICP loop (paper Fig. 1): match, weigh, minimize Eq. 3, check, until a checker stops it.
 Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::Isometry3d& initial,
-                  const StartMatches* start) const {
+                  const PreparedStart* start) const {
   const auto t_start = Clock::now();
   Result r;
   r.reading_points = reading.size();
@@ -251,117 +152,34 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     r.message = "the reading is empty after its data filters";
     return r;
   }
-  std::shared_ptr<StartMatches> own;
-  if (start == nullptr) {
-    own = make_start(reading, ref, initial);
-    start = own.get();
-    r.times.matching += start->seconds;
-    r.knn_searches += start->knn.searched();
-  } else if (start->reference != &ref || start->reading_points != reading.size() ||
-             start->initial != initial.matrix() || start->matcher.knn != pipeline_.matcher.knn ||
-             !(start->matcher.max_dist == pipeline_.matcher.max_dist)) {
-    throw Error("align: the start matches were computed for another reading, reference, start or matcher");
+  const std::shared_ptr<PreparedStart> own = start ? nullptr : make_start(reading, ref, initial);
+  if (own) {
+    r.times.matching += own->seconds;
+    r.knn_searches += own->knn.searched();
+  } else {
+    check_start(*start, reading, ref, initial, pipeline_.matcher);
   }
-  const int k = pipeline_.matcher.knn;
-  const Eigen::Isometry3d centre(Eigen::Translation3d(ref.origin));
   Eigen::Isometry3d T = centred(initial, ref);
-
-  Workspace ws;
-  const size_t n = static_cast<size_t>(reading.size());
-  TrackedKnn knn = own ? std::move(own->knn) : start->knn;  // a shared start is copied, an own one taken
-  ws.reading_ids.reserve(n * k);
-  ws.reference_ids.reserve(n * k);
-  ws.outlier_states.assign(pipeline_.outlier_filters.size(), OutlierState{});
-  for (OutlierState& st : ws.outlier_states) st.point_to_point = &ws.p2p;  // the array, refilled per iteration
-  ws.checker_states.assign(pipeline_.checkers.size(), CheckerState{});
-  for (auto& s : ws.checker_states) s.initial = T;
-
-  const Matrix3Xf* normals = ref.cloud.has_normals() ? &ref.cloud.normals : nullptr;
+  Registration reg(pipeline_, {needs_point_to_plane_, needs_match_statistics_}, ref, own ? *own : *start,
+                   own ? std::move(own->knn) : start->knn, T, r);  // a shared start is copied, an own one taken
   for (int it = 0;; ++it) {
-    auto t0 = Clock::now();
-    move(T, start->local, ws.moved);
-    if (it > 0) {  // the start's matches are the first iteration's
-      knn.update(ws.moved);
-      r.knn_searches += knn.searched();
-    }
-    collect_pairs(knn, ws);
-    r.times.matching += since(t0);
-    if (ws.reading_ids.empty()) {
-      r.status = Status::Failed;
-      r.message = "no reading point has a reference neighbour within maxDist";
-      break;
-    }
-
-    t0 = Clock::now();
-    compute_errors(ref, needs_point_to_plane_ && normals, ws);
-    if (needs_match_statistics_) {  // ErrorChange: Open3D's fitness and inlier RMSE of this iteration's matches
-      const double fitness = static_cast<double>(ws.p2p.size()) / static_cast<double>(n * static_cast<size_t>(k));
-      const double rmse = std::sqrt(ws.p2p.cast<double>().square().mean());
-      for (CheckerState& c : ws.checker_states) {
-        c.fitness = fitness;
-        c.rmse = rmse;
-      }
-    }
-    ws.weights.setOnes(ws.p2p.size());
-    for (size_t f = 0; f < pipeline_.outlier_filters.size(); ++f) {
-      const auto& filter = *pipeline_.outlier_filters[f];
-      const bool plane = filter.distance_type() == DistanceType::PointToPlane;
-      ws.outlier_states[f].iteration = it;
-      filter.apply(plane ? ws.p2plane : ws.p2p, ws.outlier_states[f], ws.weights);
-    }
-    // Robust filters floor rejected weights at FLT_MIN, as libpointmatcher does, so that a filter rejecting
-    // everything degrades to L2 (paper, Results); the ratio counts those as rejected.
-    const WeightSummary w = summarize(ws.weights);
-    r.inlier_ratio = static_cast<double>(w.kept) / static_cast<double>(ws.weights.size());
-    r.times.outliers += since(t0);
-    if (!w.any_positive || !w.finite) {
-      r.status = Status::Failed;
-      r.message = w.finite ? "every match was rejected by the outlier filters" : "an outlier filter gave a non-finite weight";
-      break;
-    }
-
-    t0 = Clock::now();
-    const MatchedPairs pairs{ws.moved, ref.cloud.points, normals, ws.reading_ids, ws.reference_ids, ws.weights};
+    if (!reg.match(T, it)) break;    // stage 2: the pairs m of Eq. 3, kNN within maxDist
+    if (!reg.weigh(it)) break;       // stage 3: w(e_m), Table I on e of Eq. 2
     MinimizerResult step;
-    try {
-      step = pipeline_.minimizer->solve(pairs);
-    } catch (const Error& e) {  // e.g. non-finite points or normals
-      r.status = Status::Failed;
-      r.message = pipeline_.minimizer->name() + ": " + e.what();
-      break;
-    }
-    r.times.minimization += since(t0);
-    if (step.degenerate) {
-      r.degenerate = true;
-      r.message = step.degeneracy;
-    }
-
-    t0 = Clock::now();
+    if (!reg.minimize(step)) break;  // stage 4: the weighted least squares of Eq. 3
     const Eigen::Isometry3d previous = T;
     T = step.delta * T;
     r.iterations = it + 1;
-    std::string why;
-    bool capped = false;
-    const CheckStatus s = run_checkers(pipeline_.checkers, previous, T, ws, why, capped);
-    r.times.checking += since(t0);
-    if (!T.matrix().allFinite()) {
-      r.status = Status::Failed;
-      r.message = "the estimate became non-finite";
-      T = previous;
-      break;
-    }
-    if (s == CheckStatus::Continue) continue;
-    if (s == CheckStatus::Converged && !capped && refine_filters(pipeline_.outlier_filters, ws)) {
+    const Verdict v = reg.check(previous, T);  // transformation checking (Table II)
+    if (v.status == CheckStatus::Continue) continue;
+    if (v.status == CheckStatus::Converged && !v.capped && reg.refine()) {  // coarse to fine: a fresh scale s
       r.refined_at = it + 1;
       continue;
     }
-    r.status = s == CheckStatus::Converged ? Status::Converged
-               : s == CheckStatus::Failed  ? Status::Failed
-                                           : Status::MaxIterations;
-    if (!r.degenerate || s == CheckStatus::Failed) r.message = why;
+    stop(v, r);
     break;
   }
-  r.transform = centre * T * centre.inverse();
+  r.transform = uncentred(T, ref);
   r.times.total = since(t_start);
   return r;
 }

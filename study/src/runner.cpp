@@ -47,19 +47,18 @@ std::vector<std::unique_ptr<Icp>> make_icps(const Plan& plan) {
   return icps;
 }
 
-// The registration of one job, as a row.
-// The first iteration's matches of each perturbation of a pair, computed by the first job that needs them and
-// shared by every filter configuration (they do not depend on it).
+// Each perturbation of a pair prepared once (Icp::prepare_start), by the first job that needs it, for every
+// filter configuration (the first iteration's matches do not depend on it).
 class StartCache {
  public:
   StartCache(const Plan& plan, const StudyPair& pair, int pair_index, const Reference& ref, const PointCloud& reading)
       : plan_(plan), pair_(pair), pair_index_(pair_index), ref_(ref), reading_(reading),
         once_(static_cast<size_t>(plan.options().perturbations)), starts_(once_.size()) {}
 
-  const StartMatches& get(const Icp& icp, int perturbation) {
+  const PreparedStart& get(const Icp& icp, int perturbation) {
     const size_t p = static_cast<size_t>(perturbation);
     std::call_once(once_[p], [&] {
-      starts_[p] = icp.match_start(reading_, ref_, plan_.initial(pair_, pair_index_, perturbation));
+      starts_[p] = icp.prepare_start(reading_, ref_, plan_.initial(pair_, pair_index_, perturbation));
     });
     return *starts_[p];
   }
@@ -71,9 +70,10 @@ class StartCache {
   const Reference& ref_;
   const PointCloud& reading_;
   std::vector<std::once_flag> once_;
-  std::vector<std::shared_ptr<const StartMatches>> starts_;
+  std::vector<std::shared_ptr<const PreparedStart>> starts_;
 };
 
+// The registration of one job, as a row.
 Row run_job(const Plan& plan, const Icp& icp, const StudyPair& pair, const Reference& ref,
             const PointCloud& reading, StartCache& starts, std::int64_t id) {
   const JobKey k = plan.job(id);
@@ -116,112 +116,152 @@ std::vector<std::int64_t> todo_of(const Plan& plan, int pair, const std::vector<
     if (!std::binary_search(done.begin(), done.end(), id)) todo.push_back(id);
   return todo;
 }
-}  // namespace
 
-RunSummary run_study(const Plan& plan, const RunOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
-  retain_freed_memory();  // workers allocate and free buffers per registration
-  ResultsDb db(opt.database);
+// A new database records the plan and the shard; a used one must hold this plan's shard.
+void claim_database(ResultsDb& db, const Plan& plan, const RunOptions& opt) {
   const std::string text = plan.to_text(), stored = db.meta("plan");
   const std::string shard = opt.shard >= 0 ? std::to_string(opt.shard) + "/" + std::to_string(opt.shards) : "all";
   if (stored.empty()) {
     db.set_meta("plan", text);
     db.set_meta("plan_yaml", plan_yaml(PlanFile{plan.options(), opt.shards}));
     db.set_meta("shard", shard);
-  } else {
-    if (stored != text)
-      throw Error(opt.database + ": holds results of another plan; run with the same options or another --db.\nstored plan:\n" + stored);
-    const std::string stored_shard = db.meta("shard").empty() ? "all" : db.meta("shard");
-    if (stored_shard != shard)
-      throw Error(opt.database + ": holds shard " + stored_shard + " of this plan, not " + shard + "; give each shard its own --db");
+    return;
   }
-  const std::vector<std::int64_t> done = db.done_ids();
-  const std::vector<StudyPair> pairs = plan.resolve_pairs();
-  const auto icps = make_icps(plan);
+  if (stored != text)
+    throw Error(opt.database + ": holds results of another plan; run with the same options or another --db.\nstored plan:\n" + stored);
+  const std::string stored_shard = db.meta("shard").empty() ? "all" : db.meta("shard");
+  if (stored_shard != shard)
+    throw Error(opt.database + ": holds shard " + stored_shard + " of this plan, not " + shard + "; give each shard its own --db");
+}
 
-  std::vector<int> selected = opt.shard >= 0 ? shard_pairs(plan.pair_count(), opt.shards, opt.shard) : opt.pairs;
-  if (selected.empty())
-    for (int p = 0; p < plan.pair_count(); ++p) selected.push_back(p);
-  RunSummary sum;
+// The pairs a run covers and, per pair, the ids it still has to run.
+struct Selection {
+  std::vector<int> pairs;
   std::vector<std::vector<std::int64_t>> todo;
-  for (int p : selected) {
+};
+
+// The shard's pairs, the ones asked for, or all; counts them in `sum` and keeps at most max_jobs new ids.
+Selection select_jobs(const Plan& plan, const RunOptions& opt, const std::vector<std::int64_t>& done, RunSummary& sum) {
+  Selection sel;
+  sel.pairs = opt.shard >= 0 ? shard_pairs(plan.pair_count(), opt.shards, opt.shard) : opt.pairs;
+  if (sel.pairs.empty())
+    for (int p = 0; p < plan.pair_count(); ++p) sel.pairs.push_back(p);
+  for (int p : sel.pairs) {
     if (p < 0 || p >= plan.pair_count()) throw Error("pair " + std::to_string(p) + " is not in the plan");
-    todo.push_back(todo_of(plan, p, done));
+    sel.todo.push_back(todo_of(plan, p, done));
     sum.total += plan.jobs_per_pair();
-    sum.already += plan.jobs_per_pair() - static_cast<std::int64_t>(todo.back().size());
+    sum.already += plan.jobs_per_pair() - static_cast<std::int64_t>(sel.todo.back().size());
   }
   if (opt.max_jobs >= 0) {  // keep only the first max_jobs ids
     std::int64_t budget = opt.max_jobs;
-    for (auto& t : todo) {
+    for (auto& t : sel.todo) {
       t.resize(static_cast<size_t>(std::clamp<std::int64_t>(budget, 0, static_cast<std::int64_t>(t.size()))));
       budget -= static_cast<std::int64_t>(t.size());
     }
   }
+  return sel;
+}
+
+// Where the workers' rows go: committed by the calling thread, counted in the summary and the progress bar.
+struct Sink {
+  Sink(ResultsDb& d, const RunOptions& o, Progress& b, RunSummary& s) : db(d), opt(o), bar(b), sum(s) {}
+  ResultsDb& db;
+  const RunOptions& opt;
+  Progress& bar;
+  RunSummary& sum;
+  std::mutex mutex;
+  std::vector<Row> pending;        // rows done, not yet committed
+  std::exception_ptr failure;      // a worker's
+  std::atomic<int> running{0};     // workers still running
+
+  void push(Row row) {
+    std::lock_guard<std::mutex> lock(mutex);
+    pending.push_back(std::move(row));
+  }
+  void fail(std::exception_ptr e) {
+    std::lock_guard<std::mutex> lock(mutex);
+    failure = e;
+    g_stop = true;
+  }
+  void flush() {
+    std::vector<Row> batch;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      batch.swap(pending);
+    }
+    db.insert(batch);
+    sum.ran += static_cast<std::int64_t>(batch.size());
+    if (opt.progress) bar.add(static_cast<std::int64_t>(batch.size()));
+  }
+};
+
+// Commits regularly while the workers run, so a kill loses only what is in flight, then once more at the end.
+void commit_while_running(std::vector<std::thread>& pool, Sink& sink) {
+  auto last = std::chrono::steady_clock::now();
+  try {
+    while (sink.running > 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < sink.opt.flush_seconds) continue;
+      sink.flush();
+      last = std::chrono::steady_clock::now();
+    }
+    for (auto& th : pool) th.join();
+    sink.flush();
+  } catch (const Error& e) {  // a failed write (full disk...): stop the workers; committed rows stay
+    g_stop = true;
+    for (auto& th : pool)
+      if (th.joinable()) th.join();
+    throw Error(std::string(e.what()) + "\n" + std::to_string(sink.db.count()) +
+                " registrations stored before are kept; free space and run the same command again to go on");
+  }
+}
+
+// The jobs `todo` of pair `pair_index` on `threads` workers; the pair's preprocessing is shared by its jobs and
+// seeded by the pair.
+void run_pair(const Plan& plan, const std::vector<std::unique_ptr<Icp>>& icps, const StudyPair& pair, int pair_index,
+              const std::vector<std::int64_t>& todo, int threads, Sink& sink) {
+  const std::uint64_t seed = derive_seed(plan.options().seed, 5000 + pair_index);
+  const auto ref = icps[0]->prepare_reference(pair.load_reference(), derive_seed(seed, 1));
+  const PointCloud reading = icps[0]->filter_reading(pair.load_reading(), derive_seed(seed, 2));
+  StartCache starts(plan, pair, pair_index, *ref, reading);
+  std::atomic<size_t> next{0};
+  sink.running = threads;
+  auto worker = [&] {
+    try {
+      for (size_t i; !g_stop && (i = next++) < todo.size();) {
+        const std::int64_t id = todo[i];
+        sink.push(run_job(plan, *icps[static_cast<size_t>(plan.job(id).config)], pair, *ref, reading, starts, id));
+      }
+    } catch (...) {
+      sink.fail(std::current_exception());
+    }
+    --sink.running;
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  commit_while_running(pool, sink);
+  if (sink.failure) std::rethrow_exception(sink.failure);
+}
+}  // namespace
+
+RunSummary run_study(const Plan& plan, const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  retain_freed_memory();  // workers allocate and free buffers per registration
+  ResultsDb db(opt.database);
+  claim_database(db, plan, opt);
+  const std::vector<StudyPair> pairs = plan.resolve_pairs();
+  const auto icps = make_icps(plan);
+  RunSummary sum;
+  const Selection sel = select_jobs(plan, opt, db.done_ids(), sum);
 
   g_stop = false;
   const StopOnSignals signals;
   const int threads = opt.threads > 0 ? opt.threads : default_threads();
   Progress bar("study", sum.total, sum.already);
-  for (size_t s = 0; s < selected.size() && !g_stop; ++s) {
-    if (todo[s].empty()) continue;
-    const StudyPair& pair = pairs[static_cast<size_t>(selected[s])];
-    // Preprocessing shared by every job of the pair, seeded by the pair.
-    const std::uint64_t seed = derive_seed(plan.options().seed, 5000 + selected[s]);
-    const auto ref = icps[0]->prepare_reference(pair.load_reference(), derive_seed(seed, 1));
-    const PointCloud reading = icps[0]->filter_reading(pair.load_reading(), derive_seed(seed, 2));
-    StartCache starts(plan, pair, selected[s], *ref, reading);
-
-    std::atomic<size_t> next{0};
-    std::mutex mutex;
-    std::vector<Row> pending;
-    std::exception_ptr failure;
-    std::atomic<int> running{threads};
-    auto worker = [&] {
-      try {
-        for (size_t i; !g_stop && (i = next++) < todo[s].size();) {
-          const std::int64_t id = todo[s][i];
-          Row row = run_job(plan, *icps[static_cast<size_t>(plan.job(id).config)], pair, *ref, reading, starts, id);
-          std::lock_guard<std::mutex> lock(mutex);
-          pending.push_back(std::move(row));
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        failure = std::current_exception();
-        g_stop = true;
-      }
-      --running;
-    };
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    auto flush = [&] {
-      std::vector<Row> batch;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        batch.swap(pending);
-      }
-      db.insert(batch);
-      sum.ran += static_cast<std::int64_t>(batch.size());
-      if (opt.progress) bar.add(static_cast<std::int64_t>(batch.size()));
-    };
-    auto last = std::chrono::steady_clock::now();
-    try {
-      while (running > 0) {  // commit regularly, so a kill loses only what is in flight
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < opt.flush_seconds) continue;
-        flush();
-        last = std::chrono::steady_clock::now();
-      }
-      for (auto& th : pool) th.join();
-      flush();
-    } catch (const Error& e) {  // a failed write (full disk...): stop the workers; committed rows stay
-      g_stop = true;
-      for (auto& th : pool)
-        if (th.joinable()) th.join();
-      throw Error(std::string(e.what()) + "\n" + std::to_string(db.count()) +
-                  " registrations stored before are kept; free space and run the same command again to go on");
-    }
-    if (failure) std::rethrow_exception(failure);
-  }
+  Sink sink(db, opt, bar, sum);
+  for (size_t s = 0; s < sel.pairs.size() && !g_stop; ++s)
+    if (!sel.todo[s].empty())
+      run_pair(plan, icps, pairs[static_cast<size_t>(sel.pairs[s])], sel.pairs[s], sel.todo[s], threads, sink);
   if (opt.progress) bar.finish();
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;

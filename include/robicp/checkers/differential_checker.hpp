@@ -14,10 +14,13 @@ class DifferentialTransformationChecker : public TransformationChecker {
   static std::unique_ptr<TransformationChecker> create(const Params& params);
 
   std::string name() const override { return "DifferentialTransformationChecker"; }
-  // Pushes (angle of previous^-1 current, |t_current - t_previous|) into state.deltas; Converged once the
-  // means of the last smoothLength entries are both strictly below minDiffRotErr and minDiffTransErr.
+  // Pushes (angle of previous^-1 current, |t_current - t_previous|) into state.deltas, a window of the last
+  // smoothLength; Converged once it is full and its means are both strictly below minDiffRotErr and
+  // minDiffTransErr.
   CheckStatus check(const Eigen::Isometry3d& previous, const Eigen::Isometry3d& current,
                     CheckerState& state) const override;
+  // Empties the window: smoothLength more iterations before it can converge.
+  void restart(CheckerState& state) const override;
 
  private:
   double min_rot_, min_trans_;

@@ -22,6 +22,8 @@ class ErrorChangeTransformationChecker : public TransformationChecker {
   // state.last_statistics) by less than maxFitnessChange and maxRmseChange.
   CheckStatus check(const Eigen::Isometry3d& previous, const Eigen::Isometry3d& current,
                     CheckerState& state) const override;
+  // Forgets the previous iteration's statistics: the next check only records its own.
+  void restart(CheckerState& state) const override;
   bool uses_match_statistics() const override { return true; }
 
  private:

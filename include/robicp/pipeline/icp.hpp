@@ -10,7 +10,6 @@
 #include "robicp/cloud.hpp"
 #include "robicp/filters/data_filter.hpp"
 #include "robicp/matching/kdtree.hpp"
-#include "robicp/matching/tracked_knn.hpp"
 #include "robicp/minimizers/error_minimizer.hpp"
 #include "robicp/outliers/outlier_filter.hpp"
 
@@ -65,19 +64,12 @@ struct Reference {
   double filter_seconds = 0, kdtree_seconds = 0;
 };
 
-// The matches of a registration's first iteration: they depend on the reading, the reference, the start and
-// the matcher, not on the outlier filters, so a study that registers one start with many filters searches the
-// tree for it once (Icp::match_start) and gives the result to every align.
-struct StartMatches {
-  const Reference* reference = nullptr;
-  Index reading_points = 0;
-  Eigen::Matrix4d initial;
-  MatcherOptions matcher;
-  Matrix3Xf local;      // the reading centred on the reference's origin, in spatial order (TrackedKnn)
-  TrackedKnn knn;       // after its update at the start
-  double seconds = 0;   // what it took
-  StartMatches(const KdTree& tree, int k, float max_dist) : knn(tree, k, max_dist) {}
-};
+// A start prepared for many registrations (Icp::prepare_start): the reading in the matcher's order and the
+// first iteration's matches from the start. They depend on the reading, the reference, the start and the
+// matcher only, not on the outlier filters, minimizer or checkers, so a sweep over those (the study's filter
+// configurations, a parameter tuning) registers one start many times with one tree search for its first
+// iteration. Opaque and immutable: it may be shared by threads and by every Icp with the same matcher.
+struct PreparedStart;
 
 class Icp {
  public:
@@ -93,21 +85,21 @@ class Icp {
   PointCloud filter_reading(PointCloud reading, std::uint64_t seed = 2, double* seconds = nullptr) const;
   // Registers a filtered reading onto a prepared reference from `initial` (reading -> reference).
   // Thread-safe: many alignments may run at once on one Icp and one Reference.
-  // `start`, if given, is match_start's result for the same reading, reference and initial (checked): the
-  // same result as without it, minus the first search.
+  // `start`, if given, is prepare_start's result for the same reading, reference, initial and matcher (checked:
+  // robicp::Error otherwise): the same result as without it, minus the first search.
   Result align(const PointCloud& filtered_reading, const Reference& reference,
                const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(),
-               const StartMatches* start = nullptr) const;
-  // The first iteration's kNN of the reading moved by `initial`, for any number of align calls.
-  std::shared_ptr<const StartMatches> match_start(const PointCloud& filtered_reading, const Reference& reference,
-                                                  const Eigen::Isometry3d& initial) const;
+               const PreparedStart* start = nullptr) const;
+  // Prepares `initial` for any number of align calls on this reading and reference (see PreparedStart).
+  std::shared_ptr<const PreparedStart> prepare_start(const PointCloud& filtered_reading, const Reference& reference,
+                                                     const Eigen::Isometry3d& initial) const;
   // All of it: filters both clouds, builds the tree, aligns.
   Result operator()(const PointCloud& reading, const PointCloud& reference,
                     const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1) const;
 
  private:
-  std::shared_ptr<StartMatches> make_start(const PointCloud& filtered_reading, const Reference& reference,
-                                           const Eigen::Isometry3d& initial) const;
+  std::shared_ptr<PreparedStart> make_start(const PointCloud& filtered_reading, const Reference& reference,
+                                            const Eigen::Isometry3d& initial) const;
   Pipeline pipeline_;
   bool needs_point_to_plane_ = false;
   bool needs_match_statistics_ = false;  // a checker reads the matches' fraction and RMS distance

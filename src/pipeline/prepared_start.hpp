@@ -1,0 +1,29 @@
+#pragma once
+// What Icp::prepare_start keeps of a start (private to the pipeline, so the public header needs no TrackedKnn).
+#include <Eigen/Core>
+
+#include "robicp/matching/tracked_knn.hpp"
+#include "robicp/pipeline/icp.hpp"
+
+namespace robicp {
+
+struct PreparedStart {
+  const Reference* reference = nullptr;  // what it was prepared for, checked by align
+  Index reading_points = 0;
+  Eigen::Matrix4d initial;
+  MatcherOptions matcher;
+  Matrix3Xf local;      // the reading centred on the reference's origin, in spatial order (TrackedKnn)
+  TrackedKnn knn;       // after its update at the start
+  double seconds = 0;   // what preparing it took
+  PreparedStart(const KdTree& tree, int k, float max_dist) : knn(tree, k, max_dist) {}
+};
+
+// `local` moved by T in float (the same rounding for prepare_start and the loop).
+inline void move_points(const Eigen::Isometry3d& T, const Matrix3Xf& local, Matrix3Xf& moved) {
+  const Eigen::Matrix3f R = T.linear().cast<float>();
+  const Eigen::Vector3f t = T.translation().cast<float>();
+  moved.noalias() = R * local;
+  moved.colwise() += t;
+}
+
+}  // namespace robicp
