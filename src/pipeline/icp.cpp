@@ -164,7 +164,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
                    own ? std::move(own->knn) : start->knn, T, r);  // a shared start is copied, an own one taken
   for (int it = 0;; ++it) {
     if (!reg.match(T, it)) break;    // stage 2: the pairs m of Eq. 3, kNN within maxDist
-    if (!reg.weigh(it)) break;       // stage 3: w(e_m), Table I on e of Eq. 2
+    if (!reg.weigh(it)) break;       // stage 3: w(e_m) of Table I, e = |Tp - q| / s (Eq. 2, Sec. III-C)
     MinimizerResult step;
     if (!reg.minimize(step)) break;  // stage 4: the weighted least squares of Eq. 3
     const Eigen::Isometry3d previous = T;
@@ -172,7 +172,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     r.iterations = it + 1;
     const Verdict v = reg.check(previous, T);  // transformation checking (Table II)
     if (v.status == CheckStatus::Continue) continue;
-    if (v.status == CheckStatus::Converged && !v.capped && reg.refine()) {  // coarse to fine: a fresh scale s
+    if (v.status == CheckStatus::Converged && !v.capped && reg.refine()) {  // coarse to fine: s afresh (Sec. III-C)
       r.refined_at = it + 1;
       continue;
     }

@@ -90,7 +90,8 @@ void Registration::collect_pairs() {
   reference_ids_.resize(m);
 }
 
-// Stage 3: the weights w(e_m) of Eq. 3, each filter's w of Table I on e = |Tp - q| / s (Eq. 2, its own scale s).
+// Stage 3: the weights w(e_m) of Eq. 3, each filter's w of Table I on e = |Tp - q| / s (Eq. 2) with the scale s
+// it estimates (Sec. III-C).
 bool Registration::weigh(int iteration) {
   const auto t0 = Clock::now();
   compute_errors();
@@ -178,8 +179,8 @@ Verdict Registration::check(const Eigen::Isometry3d& previous, Eigen::Isometry3d
 }
 
 // Coarse-to-fine filters switch once, at the first convergence, and estimate their scale s afresh from the
-// residuals (paper, Estimating the scale); the checkers' convergence test starts over, the iteration counts go
-// on. Returns whether any filter switched.
+// residuals (Sec. III-C); each checker restarts its convergence test, the iteration counts go on. Returns
+// whether any filter switched.
 bool Registration::refine() {
   bool any = false;
   for (size_t f = 0; f < pipeline_.outlier_filters.size(); ++f) {
