@@ -37,11 +37,11 @@ foreach(part ${ROBICP_PARTS})
   target_compile_options(robicp_${part} PRIVATE -Wall -Wextra)
   list(APPEND ROBICP_OBJECTS $<TARGET_OBJECTS:robicp_${part}>)
 endforeach()
-# The kd-tree's packet search has an AVX2 copy, chosen at run time (src/matching/kdtree_avx2.cpp).
+# The kd-tree's searches have an AVX2 copy, chosen at run time (src/matching/search_avx2.cpp).
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mavx2 ROBICP_HAVE_MAVX2)
 if(ROBICP_HAVE_MAVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  set_source_files_properties(src/matching/kdtree_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  set_source_files_properties(src/matching/search_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
   target_compile_definitions(robicp_matching PRIVATE ROBICP_KDTREE_AVX2)
 endif()
 add_library(robicp ${ROBICP_OBJECTS})

@@ -45,8 +45,8 @@ class KdTree {
   void knn_packet(int count, const float* const* queries, int k, int* const* ids, float* const* dists2,
                   const float* max_dist2, float* const* xyz = nullptr) const;
 
-  // Whether packet searches may run their AVX2 copy where the CPU has it (default; same answers as the
-  // baseline copy). Process-wide, for tests and benchmarks of the baseline.
+  // Whether the searches may run their AVX2 copy where the CPU has it (default; same answers as the baseline
+  // copy). Process-wide, for tests and benchmarks of the baseline.
   static void allow_avx2(bool allowed);
 
   // kNN of every point of the tree itself (each is its own first neighbour): ids and dists2 hold k entries

@@ -33,28 +33,22 @@ class TrackedKnn {
   Index searched() const { return searched_; }
 
  private:
+  struct ThreeOfFour;  // the paper's k = 3 skip test's verdicts for up to 4 consecutive queries
+  bool reuse(const Matrix3Xf& queries, Index i, ThreeOfFour& three, float& bound);
+  void test_three_of_four(const Matrix3Xf& queries, Index i, ThreeOfFour& out) const;
+  int sorted_members(const float* q, Index i, int* ids, float* d2) const;
+  bool accept(Index i, const int* ids, const float* d2, int members, float outsider_min, float& bound);
   // Searches the `count` queries `which` (bounds: squared) as one packet; count is reset to 0.
   void search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count);
-  bool reuse(const float* q, Index i, float& bound);
-  int member_distances(const float* q, Index i, int* ids, float* d2) const;
-  bool accept(Index i, const int* ids, const float* d2, int members, float outsider_min, float& bound);
-  bool may_skip_three(const float* d, float outsider_min, float& bound) const;
-  // reuse's k = 3 test for 4 queries at once: for lane l (query i + l), whether it has a full tracked set (bit l
-  // of full) and then fails the test (bit l of fails; bound[l] as may_skip_three sets it), its members' new
-  // squared distances d[l] and outsider_min[l] as reuse computes them.
-  struct Three4 {
-    unsigned full = 0, fails = 0;
-    float bound[4], d[4][4], outsider_min[4];
-  };
-  void test_three4(const Matrix3Xf& queries, Index i, Three4& out) const;
 
   const KdTree& tree_;
-  int k_, kk_;        // matches kept; neighbours tracked (k + 1 when the tree has them)
+  int k_;                           // matches kept
+  int tracked_;                     // neighbours tracked per query: k + extra
   float max_dist_;
   Matrix3Xf anchors_;               // where each query was last searched
-  std::vector<int> tracked_ids_;    // kk per query, closest first, at the anchor
+  std::vector<int> tracked_ids_;    // tracked_ per query, closest first, at the anchor
   std::vector<float> tracked_d_;    // their distances (not squared) at the anchor
-  std::vector<float> tracked_xyz_;  // their coordinates: kk x, kk y, kk z per query (inf where no member)
+  std::vector<float> tracked_xyz_;  // their coordinates: tracked_ x, then y, then z per query (inf where no member)
   std::vector<int> ids_;            // k per query: the current answer
   std::vector<float> dists2_;
   Index searched_ = 0;
