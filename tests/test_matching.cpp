@@ -264,6 +264,29 @@ TEST(KdTree, PacketMatchesSingleQueries) {
   KdTree::allow_avx2(true);
 }
 
+// A single query gets the same answer, bit for bit and in the same order, from the AVX2 copy (where the CPU has
+// it) and from the baseline copy: every k-best list type, bounded and not.
+TEST(KdTree, SingleQueryCopiesAgree) {
+  const Matrix3Xf pts = random_points(3000, 14, 5.f);
+  const KdTree tree(pts, 16);
+  const Matrix3Xf queries = random_points(300, 15, 6.f);
+  for (int k : {1, 3, 4, 5, 9, 20, 32, 33}) {
+    for (float max_d2 : {std::numeric_limits<float>::infinity(), 0.5f}) {
+      for (Index q = 0; q < queries.cols(); ++q) {
+        std::vector<int> ids[2] = {std::vector<int>(k), std::vector<int>(k)};
+        std::vector<float> d2[2] = {std::vector<float>(k), std::vector<float>(k)};
+        for (int copy = 0; copy < 2; ++copy) {
+          KdTree::allow_avx2(copy == 0);
+          tree.knn(queries.col(q).data(), k, ids[copy].data(), d2[copy].data(), max_d2);
+        }
+        ASSERT_EQ(ids[0], ids[1]) << "k " << k << " query " << q;
+        ASSERT_EQ(d2[0], d2[1]) << "k " << k << " query " << q;
+      }
+    }
+  }
+  KdTree::allow_avx2(true);
+}
+
 TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursClose) {
   const Matrix3Xf pts = random_points(5000, 13, 10.f);
   const std::vector<Index> order = spatial_order(pts);
