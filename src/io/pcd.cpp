@@ -123,6 +123,90 @@ std::vector<Scalar> field_types(const std::string& path, Header& h) {
   return types;
 }
 
+// COUNT k fields flattened into k columns (name_0..name_{k-1}), with where each sits in a binary record.
+struct Columns {
+  std::vector<std::string> names;
+  std::vector<Scalar> types;
+  std::vector<std::size_t> offsets;
+  std::size_t record = 0;  // bytes per binary point
+};
+
+// Their total is bounded by the file size (each column takes at least a byte per point).
+Columns flatten_columns(const std::string& path, const Header& h, const std::vector<Scalar>& types,
+                        std::size_t file_bytes) {
+  Columns c;
+  for (std::size_t i = 0; i < h.fields.size(); ++i) {
+    if (h.counts[i] == 0 || h.counts[i] > file_bytes - c.names.size())
+      header_fail(path, h.count_line,
+                  "expected COUNT values from 1 to what the file can hold, found " + std::to_string(h.counts[i]) +
+                      " for field '" + h.fields[i] + "'");
+    for (std::uint64_t k = 0; k < h.counts[i]; ++k) {
+      const std::string& f = h.fields[i];
+      c.names.push_back(f == "_" ? "" : h.counts[i] == 1 ? f : f + "_" + std::to_string(k));
+      c.types.push_back(types[i]);
+      c.offsets.push_back(c.record);
+      c.record += static_cast<std::size_t>(h.sizes[i]);
+    }
+  }
+  return c;
+}
+
+// POINTS, or WIDTH * HEIGHT; both must agree when both are given.
+std::uint64_t point_count(const std::string& path, const Header& h) {
+  if (h.has_width && h.height != 0 && h.width > UINT64_MAX / h.height)
+    header_fail(path, h.data_line, "WIDTH * HEIGHT overflows");
+  const std::uint64_t wh = h.width * h.height;
+  if (h.has_points && h.has_width && h.points != wh)
+    header_fail(path, h.data_line,
+                "header says POINTS " + std::to_string(h.points) + " but WIDTH * HEIGHT = " + std::to_string(wh));
+  if (!h.has_points && !h.has_width) header_fail(path, h.data_line, "expected a POINTS or WIDTH line before DATA");
+  return h.has_points ? h.points : wh;
+}
+
+// DATA ascii: one line of numbers per point (blank lines skipped).
+void read_ascii_points(TextScanner& in, std::uint64_t n, const std::vector<std::string>& names,
+                       CloudBuilder& builder) {
+  // A text value takes at least two bytes (digit and separator).
+  const std::uint64_t capacity = capacity_for(n, 2 * names.size(), in.remaining() + 1);
+  builder.allocate(static_cast<Index>(capacity));
+  const std::string expected = "expected " + std::to_string(names.size()) + " numbers (" + builder.description() + ")";
+  std::string_view line;
+  std::vector<std::string_view> f;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    if (i == capacity) in.fail("header says " + std::to_string(n) + " points, more than the file can hold");
+    do {
+      if (!in.next_line(line))
+        in.fail("header says " + std::to_string(n) + " points but the file ends after " + std::to_string(i));
+      split_fields(line, ' ', f);
+    } while (f.empty());
+    if (f.size() != names.size()) in.fail(expected + ", found " + std::to_string(f.size()));
+    for (std::size_t c = 0; c < f.size(); ++c) {
+      float v;
+      if (!parse_float(f[c], v))
+        in.fail("expected a number for column " + std::to_string(c + 1) + " (" +
+                (names[c].empty() ? std::string("_") : names[c]) + "), found " + quote(f[c]));
+      builder.set(c, static_cast<Index>(i), v);
+    }
+  }
+}
+
+// DATA binary: n fixed-size records from byte `start`.
+void read_binary_points(const std::string& path, const std::string& bytes, std::size_t start, std::uint64_t n,
+                        const Columns& c, CloudBuilder& builder) {
+  const std::size_t left = bytes.size() - start;
+  if (n > left / c.record)
+    throw FileError(path, "byte " + std::to_string(start + left / c.record * c.record),
+                    "header says " + std::to_string(n) + " points of " + std::to_string(c.record) +
+                        " bytes but the file ends after " + std::to_string(left / c.record));
+  builder.allocate(static_cast<Index>(n));
+  const bool swap = host_is_big_endian();  // PCL writes host order, which is little endian in practice
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const char* p = bytes.data() + start + i * c.record;
+    for (std::size_t k = 0; k < c.names.size(); ++k)
+      builder.set(k, static_cast<Index>(i), load_scalar(p + c.offsets[k], c.types[k], swap));
+  }
+}
+
 }  // namespace
 
 // The reader proper; read_pcd adds the memory guard.
@@ -131,74 +215,13 @@ static PointCloud parse_pcd(const std::string& path) {
   TextScanner in(bytes, path);
   Header h = parse_header(in);
   const std::vector<Scalar> types = field_types(path, h);
-
-  // Flatten COUNT k fields into k columns (name_0..name_{k-1}); their total is bounded by the file size
-  // (each column takes at least a byte per point).
-  std::vector<std::string> names;
-  std::vector<Scalar> column_types;
-  std::vector<std::size_t> offsets;
-  std::size_t record = 0;
-  for (std::size_t i = 0; i < h.fields.size(); ++i) {
-    if (h.counts[i] == 0 || h.counts[i] > bytes.size() - names.size())
-      header_fail(path, h.count_line,
-                  "expected COUNT values from 1 to what the file can hold, found " + std::to_string(h.counts[i]) +
-                      " for field '" + h.fields[i] + "'");
-    for (std::uint64_t k = 0; k < h.counts[i]; ++k) {
-      const std::string& f = h.fields[i];
-      names.push_back(f == "_" ? "" : h.counts[i] == 1 ? f : f + "_" + std::to_string(k));
-      column_types.push_back(types[i]);
-      offsets.push_back(record);
-      record += static_cast<std::size_t>(h.sizes[i]);
-    }
-  }
-  if (h.has_width && h.height != 0 && h.width > UINT64_MAX / h.height)
-    header_fail(path, h.data_line, "WIDTH * HEIGHT overflows");
-  const std::uint64_t wh = h.width * h.height;
-  if (h.has_points && h.has_width && h.points != wh)
-    header_fail(path, h.data_line,
-                "header says POINTS " + std::to_string(h.points) + " but WIDTH * HEIGHT = " + std::to_string(wh));
-  if (!h.has_points && !h.has_width) header_fail(path, h.data_line, "expected a POINTS or WIDTH line before DATA");
-  const std::uint64_t n = h.has_points ? h.points : wh;
-
-  CloudBuilder builder(names, path, "line " + std::to_string(h.fields_line));
-  if (h.ascii) {
-    // A text value takes at least two bytes (digit and separator).
-    const std::uint64_t capacity = capacity_for(n, 2 * names.size(), in.remaining() + 1);
-    builder.allocate(static_cast<Index>(capacity));
-    const std::string expected =
-        "expected " + std::to_string(names.size()) + " numbers (" + builder.description() + ")";
-    std::string_view line;
-    std::vector<std::string_view> f;
-    for (std::uint64_t i = 0; i < n; ++i) {
-      if (i == capacity) in.fail("header says " + std::to_string(n) + " points, more than the file can hold");
-      do {
-        if (!in.next_line(line))
-          in.fail("header says " + std::to_string(n) + " points but the file ends after " + std::to_string(i));
-        split_fields(line, ' ', f);
-      } while (f.empty());
-      if (f.size() != names.size()) in.fail(expected + ", found " + std::to_string(f.size()));
-      for (std::size_t c = 0; c < f.size(); ++c) {
-        float v;
-        if (!parse_float(f[c], v))
-          in.fail("expected a number for column " + std::to_string(c + 1) + " (" +
-                  (names[c].empty() ? std::string("_") : names[c]) + "), found " + quote(f[c]));
-        builder.set(c, static_cast<Index>(i), v);
-      }
-    }
-  } else {
-    const std::size_t start = in.offset(), left = bytes.size() - start;
-    if (n > left / record)
-      throw FileError(path, "byte " + std::to_string(start + left / record * record),
-                      "header says " + std::to_string(n) + " points of " + std::to_string(record) +
-                          " bytes but the file ends after " + std::to_string(left / record));
-    builder.allocate(static_cast<Index>(n));
-    const bool swap = host_is_big_endian();  // PCL writes host order, which is little endian in practice
-    for (std::uint64_t i = 0; i < n; ++i) {
-      const char* p = bytes.data() + start + i * record;
-      for (std::size_t c = 0; c < names.size(); ++c)
-        builder.set(c, static_cast<Index>(i), load_scalar(p + offsets[c], column_types[c], swap));
-    }
-  }
+  const Columns columns = flatten_columns(path, h, types, bytes.size());
+  const std::uint64_t n = point_count(path, h);
+  CloudBuilder builder(columns.names, path, "line " + std::to_string(h.fields_line));
+  if (h.ascii)
+    read_ascii_points(in, n, columns.names, builder);
+  else
+    read_binary_points(path, bytes, in.offset(), n, columns, builder);
   return builder.finish(static_cast<Index>(n));
 }
 

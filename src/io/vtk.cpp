@@ -106,12 +106,8 @@ void skip_cells(TextScanner& in, const std::string& section) {
   skip(b, section + " CONNECTIVITY");
 }
 
-}  // namespace
-
-// The reader proper; read_vtk adds the memory guard.
-static PointCloud parse_vtk(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
-  TextScanner in(bytes, path);
+// The four header lines: magic, title, ASCII, DATASET POLYDATA.
+void read_preamble(TextScanner& in) {
   std::string_view line;
   if (!in.next_line(line) || !starts_with(line, "# vtk DataFile Version"))
     in.fail("expected '# vtk DataFile Version x.y' (the VTK magic), found " + quote(line));
@@ -121,85 +117,141 @@ static PointCloud parse_vtk(const std::string& path) {
             (starts_with(line, "BINARY") ? " (binary VTK files are not supported)" : ""));
   if (!in.next_line(line) || fields_of(line) != std::vector<std::string_view>{"DATASET", "POLYDATA"})
     in.fail("expected 'DATASET POLYDATA', found " + quote(line));
+}
 
+// What the sections read so far established: the points, and which data block attributes belong to.
+struct VtkState {
   PointCloud cloud;
   bool have_points = false;
   std::uint64_t n = 0;
   enum { None, PointData, CellData } owner = None;
   std::uint64_t owner_items = 0;
+};
+
+bool is_cell_section(const std::string& key) {
+  return key == "VERTICES" || key == "LINES" || key == "POLYGONS" || key == "TRIANGLE_STRIPS";
+}
+
+bool is_attribute_section(const std::string& key) {
+  return key == "SCALARS" || key == "VECTORS" || key == "NORMALS" || key == "TENSORS" || key == "COLOR_SCALARS" ||
+         key == "TEXTURE_COORDINATES" || key == "FIELD";
+}
+
+void read_points(TextScanner& in, VtkState& s) {
+  if (s.have_points) in.fail("expected one POINTS section, found a second");
+  s.n = in.expect_count("a point count after POINTS");
+  in.expect_token("a type after POINTS " + std::to_string(s.n));
+  s.cloud.points.resize(3, static_cast<Index>(text_capacity(in, s.n, 3)));
+  read_block(in, "POINTS (x y z)", "header", s.n, 3, s.cloud.points.data());
+  s.have_points = true;
+}
+
+// POINT_DATA n or CELL_DATA n: the owner of the attribute sections that follow.
+void read_data_owner(TextScanner& in, const std::string& key, VtkState& s) {
+  s.owner_items = in.expect_count("a count after " + key);
+  s.owner = key == "POINT_DATA" ? VtkState::PointData : VtkState::CellData;
+  if (s.owner == VtkState::PointData && (!s.have_points || s.owner_items != s.n))
+    in.fail("expected POINT_DATA " + std::to_string(s.n) + " (as many as POINTS), found POINT_DATA " +
+            std::to_string(s.owner_items) + (s.have_points ? "" : " before POINTS"));
+}
+
+// The rest of an attribute's first line: its name, components per item and (FIELD) number of arrays.
+struct AttributeHeader {
+  std::string name;
+  std::uint64_t dim = 1, arrays = 1;
+};
+
+AttributeHeader read_attribute_header(TextScanner& in, const std::string& key, const std::string& path) {
+  const std::size_t at = in.line();
+  const std::vector<std::string_view> f = fields_of(in.rest_of_line());
+  auto bad_line = [&]() {
+    throw FileError(path, "line " + std::to_string(at), "expected a name and a type after " + key);
+  };
+  if (f.empty()) bad_line();
+  AttributeHeader a;
+  a.name = std::string(f[0]);
+  a.dim = key == "TENSORS" ? 9 : key == "SCALARS" ? 1 : 3;
+  if (key == "SCALARS" && f.size() >= 3 && !parse_uint(f[2], a.dim)) bad_line();
+  if ((key == "COLOR_SCALARS" || key == "TEXTURE_COORDINATES") && (f.size() < 2 || !parse_uint(f[1], a.dim)))
+    bad_line();
+  if (key == "FIELD" && (f.size() < 2 || !parse_uint(f[1], a.arrays))) bad_line();
+  if (key != "FIELD" && key != "COLOR_SCALARS" && f.size() < 2) bad_line();
+  if (key == "SCALARS" && in.peek_token() == "LOOKUP_TABLE") {
+    std::string_view t;
+    in.next_token(t);
+    in.rest_of_line();
+  }
+  return a;
+}
+
+// One array of `items` groups of `dim` values: kept (normals or a descriptor) if it has one per point.
+void read_attribute_array(TextScanner& in, const std::string& key, const std::string& name, std::uint64_t dim,
+                          std::uint64_t items, VtkState& s) {
+  if (dim == 0 || dim > 1024)
+    in.fail("expected 1 to 1024 components in " + key + " '" + name + "', found " + std::to_string(dim));
+  const bool keep = s.owner == VtkState::PointData && items == s.n;
+  Eigen::MatrixXf values;
+  if (keep) values.resize(static_cast<Index>(dim), static_cast<Index>(text_capacity(in, s.n, dim)));
+  const std::string says = key == "FIELD"                    ? "FIELD array '" + name + "'"
+                           : s.owner == VtkState::PointData ? "POINT_DATA"
+                                                            : "CELL_DATA";
+  read_block(in, key + " '" + name + "'", says, items, static_cast<int>(dim), keep ? values.data() : nullptr);
+  if (!keep) return;
+  if (key == "NORMALS" && dim == 3 && !s.cloud.has_normals())
+    s.cloud.normals = values;
+  else
+    s.cloud.descriptors[sanitize_name(name)] = std::move(values);
+}
+
+// SCALARS, VECTORS, NORMALS, ... of the current POINT_DATA or CELL_DATA block; FIELD holds several arrays.
+void read_attribute(TextScanner& in, const std::string& key, const std::string& path, VtkState& s) {
+  if (s.owner == VtkState::None) in.fail("expected POINT_DATA or CELL_DATA before " + key);
+  const AttributeHeader header = read_attribute_header(in, key, path);
+  if (key != "FIELD") return read_attribute_array(in, key, header.name, header.dim, s.owner_items, s);
+  for (std::uint64_t a = 0; a < header.arrays; ++a) {  // each array: name components tuples type
+    const std::string name(in.expect_token("a FIELD array name"));
+    const std::uint64_t dim = in.expect_count("the component count of FIELD array '" + name + "'");
+    const std::uint64_t items = in.expect_count("the tuple count of FIELD array '" + name + "'");
+    in.expect_token("the type of FIELD array '" + name + "'");
+    read_attribute_array(in, key, name, dim, items, s);
+  }
+}
+
+// VTK 9 writes METADATA blocks ending at a blank line.
+void skip_metadata(TextScanner& in) {
+  std::string_view line;
+  in.rest_of_line();
+  while (in.next_line(line) && !fields_of(line).empty()) {
+  }
+}
+
+}  // namespace
+
+// The reader proper; read_vtk adds the memory guard.
+static PointCloud parse_vtk(const std::string& path) {
+  const std::string bytes = read_file_bytes(path);
+  TextScanner in(bytes, path);
+  read_preamble(in);
+  VtkState s;
   std::string_view t;
   while (in.next_token(t)) {
     const std::string key(t);
-    if (key == "POINTS") {
-      if (have_points) in.fail("expected one POINTS section, found a second");
-      n = in.expect_count("a point count after POINTS");
-      in.expect_token("a type after POINTS " + std::to_string(n));
-      cloud.points.resize(3, static_cast<Index>(text_capacity(in, n, 3)));
-      read_block(in, "POINTS (x y z)", "header", n, 3, cloud.points.data());
-      have_points = true;
-    } else if (key == "VERTICES" || key == "LINES" || key == "POLYGONS" || key == "TRIANGLE_STRIPS") {
+    if (key == "POINTS")
+      read_points(in, s);
+    else if (is_cell_section(key))
       skip_cells(in, key);
-    } else if (key == "POINT_DATA" || key == "CELL_DATA") {
-      owner_items = in.expect_count("a count after " + key);
-      owner = key == "POINT_DATA" ? PointData : CellData;
-      if (owner == PointData && (!have_points || owner_items != n))
-        in.fail("expected POINT_DATA " + std::to_string(n) + " (as many as POINTS), found POINT_DATA " +
-                std::to_string(owner_items) + (have_points ? "" : " before POINTS"));
-    } else if (key == "SCALARS" || key == "VECTORS" || key == "NORMALS" || key == "TENSORS" || key == "COLOR_SCALARS" ||
-               key == "TEXTURE_COORDINATES" || key == "FIELD") {
-      if (owner == None) in.fail("expected POINT_DATA or CELL_DATA before " + key);
-      const std::size_t at = in.line();
-      const std::vector<std::string_view> f = fields_of(in.rest_of_line());
-      auto bad_line = [&]() {
-        throw FileError(path, "line " + std::to_string(at), "expected a name and a type after " + key);
-      };
-      if (f.empty()) bad_line();
-      std::uint64_t dim = key == "TENSORS" ? 9 : key == "SCALARS" ? 1 : 3;
-      std::uint64_t arrays = 1;
-      if (key == "SCALARS" && f.size() >= 3 && !parse_uint(f[2], dim)) bad_line();
-      if ((key == "COLOR_SCALARS" || key == "TEXTURE_COORDINATES") && (f.size() < 2 || !parse_uint(f[1], dim)))
-        bad_line();
-      if (key == "FIELD" && (f.size() < 2 || !parse_uint(f[1], arrays))) bad_line();
-      if (key != "FIELD" && key != "COLOR_SCALARS" && f.size() < 2) bad_line();
-      if (key == "SCALARS" && in.peek_token() == "LOOKUP_TABLE") {
-        in.next_token(t);
-        in.rest_of_line();
-      }
-      for (std::uint64_t a = 0; a < arrays; ++a) {
-        std::string name(f[0]);
-        std::uint64_t items = owner_items;
-        if (key == "FIELD") {  // each array: name components tuples type
-          name = std::string(in.expect_token("a FIELD array name"));
-          dim = in.expect_count("the component count of FIELD array '" + name + "'");
-          items = in.expect_count("the tuple count of FIELD array '" + name + "'");
-          in.expect_token("the type of FIELD array '" + name + "'");
-        }
-        if (dim == 0 || dim > 1024)
-          in.fail("expected 1 to 1024 components in " + key + " '" + name + "', found " + std::to_string(dim));
-        const bool keep = owner == PointData && items == n;
-        Eigen::MatrixXf values;
-        if (keep) values.resize(static_cast<Index>(dim), static_cast<Index>(text_capacity(in, n, dim)));
-        const std::string says = key == "FIELD"       ? "FIELD array '" + name + "'"
-                                 : owner == PointData ? "POINT_DATA"
-                                                      : "CELL_DATA";
-        read_block(in, key + " '" + name + "'", says, items, static_cast<int>(dim), keep ? values.data() : nullptr);
-        if (!keep) continue;
-        if (key == "NORMALS" && dim == 3 && !cloud.has_normals())
-          cloud.normals = values;
-        else
-          cloud.descriptors[sanitize_name(name)] = std::move(values);
-      }
-    } else if (key == "METADATA") {  // VTK 9 writes METADATA blocks ending at a blank line
-      in.rest_of_line();
-      while (in.next_line(line) && !fields_of(line).empty()) {
-      }
-    } else {
+    else if (key == "POINT_DATA" || key == "CELL_DATA")
+      read_data_owner(in, key, s);
+    else if (is_attribute_section(key))
+      read_attribute(in, key, path, s);
+    else if (key == "METADATA")
+      skip_metadata(in);
+    else
       in.fail("expected a VTK section (POINTS, VERTICES, POINT_DATA, SCALARS, VECTORS, NORMALS, ...), found " +
               quote(t));
-    }
   }
-  if (!have_points) in.fail("expected a POINTS section, found end of file");
-  return cloud;
+  if (!s.have_points) in.fail("expected a POINTS section, found end of file");
+  return std::move(s.cloud);
 }
 
 void write_vtk(const std::string& path, const PointCloud& cloud) {
