@@ -157,3 +157,17 @@ TEST(Config, EveryModuleIsDocumented) {
     for (const auto& p : m.params) EXPECT_FALSE(p.doc.empty()) << m.name << "." << p.name;
   }
 }
+
+// Each module's spec() and create() sit on one class: what a name creates answers to that name.
+template <class Base>
+void expect_creates_itself(const Registry<Base>& registry) {
+  for (const ModuleSpec& m : registry.modules()) EXPECT_EQ(registry.create(m.name)->name(), m.name);
+}
+
+TEST(Config, EveryModuleCreatesItselfFromItsDefaults) {
+  const Registries& r = registries();
+  expect_creates_itself(r.data_filters);
+  expect_creates_itself(r.outlier_filters);
+  expect_creates_itself(r.error_minimizers);
+  expect_creates_itself(r.checkers);
+}

@@ -67,6 +67,10 @@ struct ModuleSpec {
   Params validate(const std::map<std::string, std::string>& raw) const;
 };
 
+// One stage's modules. Each module class declares, beside its code,
+//   static ModuleSpec spec();                                   // name, doc, parameters
+//   static std::unique_ptr<Base> create(const Params& params);  // params validated against spec()
+// and its stage's register file adds it: registry.add(X::spec(), X::create);
 template <class Base>
 class Registry {
  public:

@@ -1,7 +1,10 @@
 #include "robicp/filters/max_density.hpp"
 
+#include <limits>
+#include <memory>
+
+#include "keep_if.hpp"
 #include "robicp/error.hpp"
-#include "robicp/filters/keep_if.hpp"
 
 namespace robicp {
 
@@ -21,6 +24,17 @@ void MaxDensityFilter::apply(PointCloud& cloud, Rng& rng) const {
 bool MaxDensityFilter::keeps(float density, Rng& rng) const {
   const double d = density;
   return !(d > max_density_) || rng.uniform() < max_density_ / d;
+}
+
+ModuleSpec MaxDensityFilter::spec() {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  return {"MaxDensityDataPointsFilter",
+          "Subsampling: keeps a point denser than maxDensity with probability maxDensity / density (needs densities)",
+          {double_param("maxDensity", 10, "maximum density to keep (points per m^3)", 0, inf, true)}};
+}
+
+std::unique_ptr<DataFilter> MaxDensityFilter::create(const Params& p) {
+  return std::make_unique<MaxDensityFilter>(p.get_double("maxDensity"));
 }
 
 }  // namespace robicp

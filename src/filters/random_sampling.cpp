@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 
-#include "robicp/filters/keep_if.hpp"
+#include "keep_if.hpp"
 
 namespace robicp {
 
@@ -32,6 +33,18 @@ void RandomSamplingFilter::apply(PointCloud& cloud, Rng& rng) const {
   // libpointmatcher's method 0 (one draw per point); its cap of floor(prob N) + 1 points is left out, as it
   // biases the sample towards the start of the cloud.
   keep_if(cloud, [&](Index) { return rng.uniform() < prob_; });
+}
+
+ModuleSpec RandomSamplingFilter::spec() {
+  return {"RandomSamplingDataPointsFilter",
+          "Subsampling: keeps each point with probability prob",
+          {double_param("prob", 0.75, "probability of keeping a point", 0, 1),
+           int_param("randomSamplingMethod", 0, "0: one draw per point; 1: exactly round(prob N) points", 0, 1)}};
+}
+
+std::unique_ptr<DataFilter> RandomSamplingFilter::create(const Params& p) {
+  return std::make_unique<RandomSamplingFilter>(p.get_double("prob"),
+                                                static_cast<SamplingMethod>(p.get_int("randomSamplingMethod")));
 }
 
 }  // namespace robicp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -222,6 +223,39 @@ void SurfaceNormalFilter::run(PointCloud& cloud, const MaxDensityFilter* thin, R
   if (o_.keep_matched_ids)
     cloud.set_descriptor("matchedIds", Eigen::Map<const Eigen::MatrixXi>(ids, k, n_pts).cast<float>());
   if (thin != nullptr && static_cast<Index>(kept.size()) != n_pts) cloud.select(kept);
+}
+
+ModuleSpec SurfaceNormalFilter::spec() {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  return {"SurfaceNormalDataPointsFilter",
+          "Normals (smallest-eigenvalue eigenvector) and other statistics from each point's k nearest neighbours",
+          {int_param("knn", 5, "number of nearest neighbours, the point itself included", 3, 2147483647),
+           double_param("maxDist", inf, "maximum distance of a neighbour (m)", 0, inf),
+           double_param("epsilon", 0, "approximation of the neighbour search (ours is exact)", 0, inf),
+           bool_param("keepNormals", true, "add the normals"),
+           bool_param("keepDensities", false, "add 'densities': neighbours per m^3"),
+           bool_param("keepEigenValues", false, "add 'eigValues' (3, ascending)"),
+           bool_param("keepEigenVectors", false, "add 'eigVectors' (9, column after column)"),
+           bool_param("keepMatchedIds", false, "add 'matchedIds': the neighbours' indices (knn)"),
+           bool_param("keepMeanDist", false, "add 'meanDists': distance from the point to its neighbours' mean"),
+           bool_param("sortEigen", false, "sort eigenvalues ascending (always the case here)"),
+           bool_param("smoothNormals", false, "average each normal with its neighbours'")}};
+}
+
+std::unique_ptr<DataFilter> SurfaceNormalFilter::create(const Params& p) {
+  SurfaceNormalOptions o;
+  o.knn = static_cast<int>(p.get_int("knn"));
+  o.max_dist = static_cast<float>(p.get_double("maxDist"));
+  o.epsilon = static_cast<float>(p.get_double("epsilon"));
+  o.keep_normals = p.get_bool("keepNormals");
+  o.keep_densities = p.get_bool("keepDensities");
+  o.keep_eigen_values = p.get_bool("keepEigenValues");
+  o.keep_eigen_vectors = p.get_bool("keepEigenVectors");
+  o.keep_matched_ids = p.get_bool("keepMatchedIds");
+  o.keep_mean_dist = p.get_bool("keepMeanDist");
+  o.sort_eigen = p.get_bool("sortEigen");
+  o.smooth_normals = p.get_bool("smoothNormals");
+  return std::make_unique<SurfaceNormalFilter>(o);
 }
 
 }  // namespace robicp

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <vector>
 
 #include "robicp/error.hpp"
@@ -105,6 +107,25 @@ void VoxelGridFilter::apply(PointCloud& cloud, Rng&) const {
   }
   for (auto& [name, d] : cloud.descriptors) d = reduce(d, g, avg);
   cloud.points = o_.use_centroid ? reduce(cloud.points, g, true) : centres(keys, g, o_.size, lo);
+}
+
+ModuleSpec VoxelGridFilter::spec() {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  return {"VoxelGridDataPointsFilter",
+          "Subsampling: one point per voxel, the centroid of its points or the voxel's centre",
+          {double_param("vSizeX", 1, "voxel size along x (m)", 0.001, inf),
+           double_param("vSizeY", 1, "voxel size along y (m)", 0.001, inf),
+           double_param("vSizeZ", 1, "voxel size along z (m)", 0.001, inf),
+           bool_param("useCentroid", true, "use the points' centroid (1) or the voxel's centre (0)"),
+           bool_param("averageExistingDescriptors", true, "average normals and descriptors (1) or keep the first's")}};
+}
+
+std::unique_ptr<DataFilter> VoxelGridFilter::create(const Params& p) {
+  VoxelGridOptions o;
+  o.size = {p.get_double("vSizeX"), p.get_double("vSizeY"), p.get_double("vSizeZ")};
+  o.use_centroid = p.get_bool("useCentroid");
+  o.average_existing_descriptors = p.get_bool("averageExistingDescriptors");
+  return std::make_unique<VoxelGridFilter>(o);
 }
 
 }  // namespace robicp

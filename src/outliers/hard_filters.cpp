@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "robicp/outliers/trimming.hpp"
@@ -37,6 +38,10 @@ void NullOutlierFilter::apply(const Eigen::ArrayXf& errors, OutlierState&, Eigen
 
 ModuleSpec NullOutlierFilter::spec() { return {"NullOutlierFilter", "No filtering: every weight 1 (the paper's L2)", {}}; }
 
+std::unique_ptr<OutlierFilter> NullOutlierFilter::create(const Params&) {
+  return std::make_unique<NullOutlierFilter>();
+}
+
 // ---- MaxDistOutlierFilter ----
 
 MaxDistOutlierFilter::MaxDistOutlierFilter(double max_dist) : max_dist_(max_dist) {
@@ -52,6 +57,10 @@ ModuleSpec MaxDistOutlierFilter::spec() {
   return {"MaxDistOutlierFilter",
           "Hard rejection of matches farther than a fixed distance (Table I, Max. Dist.)",
           {double_param("maxDist", 1.0, "keep matches with distance <= maxDist (m)", 0, kInf, true, false)}};
+}
+
+std::unique_ptr<OutlierFilter> MaxDistOutlierFilter::create(const Params& p) {
+  return std::make_unique<MaxDistOutlierFilter>(p.get_double("maxDist"));
 }
 
 // ---- MedianDistOutlierFilter ----
@@ -71,6 +80,10 @@ ModuleSpec MedianDistOutlierFilter::spec() {
           {double_param("factor", 3.0, "keep d^2 <= factor * median(d^2)", 0, kInf, true, false)}};
 }
 
+std::unique_ptr<OutlierFilter> MedianDistOutlierFilter::create(const Params& p) {
+  return std::make_unique<MedianDistOutlierFilter>(p.get_double("factor"));
+}
+
 // ---- TrimmedDistOutlierFilter ----
 
 TrimmedDistOutlierFilter::TrimmedDistOutlierFilter(double ratio) : ratio_(ratio) {
@@ -87,6 +100,10 @@ ModuleSpec TrimmedDistOutlierFilter::spec() {
   return {"TrimmedDistOutlierFilter",
           "Hard rejection keeping the fraction `ratio` of matches with the smallest distances (Table I, Trimmed)",
           {double_param("ratio", 0.85, "overlap ratio f: keep the ceil(f n) smallest distances", 0, 1, true, false)}};
+}
+
+std::unique_ptr<OutlierFilter> TrimmedDistOutlierFilter::create(const Params& p) {
+  return std::make_unique<TrimmedDistOutlierFilter>(p.get_double("ratio"));
 }
 
 // ---- VarTrimmedDistOutlierFilter ----
@@ -118,6 +135,11 @@ ModuleSpec VarTrimmedDistOutlierFilter::spec() {
           {double_param("minRatio", 0.4, "smallest overlap ratio f tried", 0, 1, true, false),
            double_param("maxRatio", 1.0, "largest overlap ratio f tried (>= minRatio)", 0, 1, true, false),
            double_param("lambda", 2.35, "exponent of the 1/f^lambda penalty of FRMSD", 0, kInf, false, true)}};
+}
+
+std::unique_ptr<OutlierFilter> VarTrimmedDistOutlierFilter::create(const Params& p) {
+  return std::make_unique<VarTrimmedDistOutlierFilter>(p.get_double("minRatio"), p.get_double("maxRatio"),
+                                                       p.get_double("lambda"));
 }
 
 }  // namespace robicp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "robicp/outliers/weights.hpp"
 
@@ -222,6 +223,10 @@ RobustConfig RobustOutlierFilter::config_from(const Params& p) {
                                             : ScaleDistance::Weighed;
   c.approximation = p.get_double("approximation");
   return c;
+}
+
+std::unique_ptr<OutlierFilter> RobustOutlierFilter::create(const Params& p) {
+  return std::make_unique<RobustOutlierFilter>(config_from(p));
 }
 
 }  // namespace robicp

@@ -10,6 +10,8 @@ namespace robicp {
 class MaxDistFilter : public DataFilter {
  public:
   MaxDistFilter(int dim = -1, double max_dist = 1);
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "MaxDistDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
 
@@ -22,6 +24,8 @@ class MaxDistFilter : public DataFilter {
 class MinDistFilter : public DataFilter {
  public:
   MinDistFilter(int dim = -1, double min_dist = 1);
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "MinDistDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
 
@@ -35,6 +39,8 @@ class BoundingBoxFilter : public DataFilter {
  public:
   BoundingBoxFilter(Eigen::Vector3d min = -Eigen::Vector3d::Ones(), Eigen::Vector3d max = Eigen::Vector3d::Ones(),
                     bool remove_inside = true);
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "BoundingBoxDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
 
@@ -46,6 +52,8 @@ class BoundingBoxFilter : public DataFilter {
 // RemoveNaNDataPointsFilter: removes points with a NaN or infinite coordinate, or a NaN normal.
 class RemoveNaNFilter : public DataFilter {
  public:
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "RemoveNaNDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
 };
@@ -53,6 +61,8 @@ class RemoveNaNFilter : public DataFilter {
 // IdentityDataPointsFilter: leaves the cloud as it is (a placeholder in configurations).
 class IdentityFilter : public DataFilter {
  public:
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "IdentityDataPointsFilter"; }
   void apply(PointCloud&, Rng&) const override {}
 };

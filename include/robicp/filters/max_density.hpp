@@ -9,6 +9,8 @@ namespace robicp {
 class MaxDensityFilter : public DataFilter {
  public:
   explicit MaxDensityFilter(double max_density = 10);  // points per m^3
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "MaxDensityDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
   // The decision for one point of this density (as the float descriptor holds it), drawing from rng only when

@@ -10,6 +10,8 @@ namespace robicp {
 class ObservationDirectionFilter : public DataFilter {
  public:
   explicit ObservationDirectionFilter(Eigen::Vector3f sensor = Eigen::Vector3f::Zero()) : sensor_(sensor) {}
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "ObservationDirectionDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
 
@@ -21,6 +23,8 @@ class ObservationDirectionFilter : public DataFilter {
 class OrientNormalsFilter : public DataFilter {
  public:
   explicit OrientNormalsFilter(bool toward_center = true) : toward_center_(toward_center) {}
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "OrientNormalsDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
 

@@ -12,6 +12,8 @@ enum class SamplingMethod {
 class RandomSamplingFilter : public DataFilter {
  public:
   explicit RandomSamplingFilter(double prob = 0.75, SamplingMethod method = SamplingMethod::Bernoulli);
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "RandomSamplingDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
 

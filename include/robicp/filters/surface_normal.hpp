@@ -27,6 +27,8 @@ class MaxDensityFilter;
 class SurfaceNormalFilter : public DataFilter {
  public:
   explicit SurfaceNormalFilter(SurfaceNormalOptions options = {});
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "SurfaceNormalDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
   // Followed by MaxDensity: normals (eigen-decompositions) only for the points it keeps.
@@ -37,8 +39,7 @@ class SurfaceNormalFilter : public DataFilter {
   }
   const SurfaceNormalOptions& options() const { return o_; }
   // Leaf size of the neighbourhood tree: k = 20 searches scan several leaves; 32 and 64 beat 16 by 5-8 % and 8 or
-  // 128 lose (BM_Filter*, session 5); 64 searches as fast as 32 and its build (nanoflann) is 1 ms shorter at 37 k
-  // points (session 8).
+  // 128 lose (BM_Filter*); 64 searches as fast as 32 and its build (nanoflann) is 1 ms shorter at 37 k points.
   static constexpr int kTreeLeaf = 64;
 
  private:

@@ -16,6 +16,8 @@ struct VoxelGridOptions {
 class VoxelGridFilter : public DataFilter {
  public:
   explicit VoxelGridFilter(VoxelGridOptions options = {});
+  static ModuleSpec spec();
+  static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "VoxelGridDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
 

@@ -10,24 +10,28 @@
 //                                                          Trimmed at the f minimizing FRMSD (Phillips 2007)
 // All weigh point-to-point distances, like libpointmatcher's. libpointmatcher's VarTrimmed defaults are
 // minRatio 0.05, maxRatio 0.99; ours are the paper's bounds (the dataset's overlap range, 40 %-100 %).
+#include <memory>
+
 #include "robicp/outliers/outlier_filter.hpp"
 
 namespace robicp {
 
 class NullOutlierFilter : public OutlierFilter {
  public:
+  static ModuleSpec spec();
+  static std::unique_ptr<OutlierFilter> create(const Params& params);
   std::string name() const override { return "NullOutlierFilter"; }
   void apply(const Eigen::ArrayXf& errors, OutlierState& state, Eigen::ArrayXf& weights) const override;
-  static ModuleSpec spec();
 };
 
 class MaxDistOutlierFilter : public OutlierFilter {
  public:
   explicit MaxDistOutlierFilter(double max_dist);
+  static ModuleSpec spec();
+  static std::unique_ptr<OutlierFilter> create(const Params& params);
   std::string name() const override { return "MaxDistOutlierFilter"; }
   void apply(const Eigen::ArrayXf& errors, OutlierState& state, Eigen::ArrayXf& weights) const override;
   double max_dist() const { return max_dist_; }
-  static ModuleSpec spec();
 
  private:
   double max_dist_;
@@ -36,9 +40,10 @@ class MaxDistOutlierFilter : public OutlierFilter {
 class MedianDistOutlierFilter : public OutlierFilter {
  public:
   explicit MedianDistOutlierFilter(double factor);
+  static ModuleSpec spec();
+  static std::unique_ptr<OutlierFilter> create(const Params& params);
   std::string name() const override { return "MedianDistOutlierFilter"; }
   void apply(const Eigen::ArrayXf& errors, OutlierState& state, Eigen::ArrayXf& weights) const override;
-  static ModuleSpec spec();
 
  private:
   double factor_;
@@ -47,9 +52,10 @@ class MedianDistOutlierFilter : public OutlierFilter {
 class TrimmedDistOutlierFilter : public OutlierFilter {
  public:
   explicit TrimmedDistOutlierFilter(double ratio);
+  static ModuleSpec spec();
+  static std::unique_ptr<OutlierFilter> create(const Params& params);
   std::string name() const override { return "TrimmedDistOutlierFilter"; }
   void apply(const Eigen::ArrayXf& errors, OutlierState& state, Eigen::ArrayXf& weights) const override;
-  static ModuleSpec spec();
 
  private:
   double ratio_;
@@ -59,9 +65,10 @@ class TrimmedDistOutlierFilter : public OutlierFilter {
 class VarTrimmedDistOutlierFilter : public OutlierFilter {
  public:
   VarTrimmedDistOutlierFilter(double min_ratio, double max_ratio, double lambda);  // ConfigError if min > max
+  static ModuleSpec spec();
+  static std::unique_ptr<OutlierFilter> create(const Params& params);
   std::string name() const override { return "VarTrimmedDistOutlierFilter"; }
   void apply(const Eigen::ArrayXf& errors, OutlierState& state, Eigen::ArrayXf& weights) const override;
-  static ModuleSpec spec();
 
  private:
   double min_ratio_, max_ratio_, lambda_;

@@ -33,6 +33,7 @@
 //  - the iteration count comes from OutlierState, reset per registration (libpointmatcher's filter counts
 //    iterations over its whole lifetime, so Berg's s carried over from one registration to the next).
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "robicp/outliers/outlier_filter.hpp"
@@ -72,6 +73,9 @@ struct RobustConfig {
 class RobustOutlierFilter : public OutlierFilter {
  public:
   explicit RobustOutlierFilter(const RobustConfig& config);
+  static ModuleSpec spec();
+  static std::unique_ptr<OutlierFilter> create(const Params& params);  // RobustOutlierFilter(config_from(params))
+  static RobustConfig config_from(const Params& params);
   std::string name() const override { return "RobustOutlierFilter"; }
   DistanceType distance_type() const override { return config_.distance; }
   // Updates state.scale (the s of this iteration), then multiplies weights.
@@ -87,9 +91,6 @@ class RobustOutlierFilter : public OutlierFilter {
   double update_scale(const Eigen::ArrayXf& errors, OutlierState& state) const;
   // What the scale is estimated from this iteration: `errors`, or state.point_to_point (see scaleDistance).
   const Eigen::ArrayXf& scale_source(const Eigen::ArrayXf& errors, const OutlierState& state) const;
-
-  static ModuleSpec spec();
-  static RobustConfig config_from(const Params& params);
 
  private:
   RobustConfig config_;
