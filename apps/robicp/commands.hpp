@@ -11,4 +11,6 @@ void add_report_command(CLI::App& app);
 void add_cluster_commands(CLI::App& study);
 // `map`, `map-eval`, `map-plot`.
 void add_map_commands(CLI::App& app);
+// `demo`: the simulated first run, nothing needed from outside the repository.
+void add_demo_command(CLI::App& app);
 }  // namespace robicp::cli
