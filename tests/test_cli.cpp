@@ -1,10 +1,15 @@
 // The command line tool, run as a user would.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
 
+#include "robicp/outliers/paper_filters.hpp"
 #include "robicp/util/transform_file.hpp"
 #include "support/test_support.hpp"
 
@@ -28,7 +33,7 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 }  // namespace
 
 TEST(Cli, HelpEverywhere) {
-  for (const char* sub : {"", "register ", "list "}) {
+  for (const char* sub : {"", "register ", "list ", "demo "}) {
     const CliRun r = run(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_TRUE(contains(r.out, "Usage")) << r.out;
@@ -72,4 +77,64 @@ TEST(Cli, MissingFileIsRejected) {
   const CliRun r = run("register --reference /nonexistent.ply --reading /nonexistent.ply");
   EXPECT_NE(r.status, 0);
   EXPECT_TRUE(contains(r.out, "nonexistent")) << r.out;
+}
+
+namespace {
+// The translation error (mm) of each filter row of `robicp demo`'s table, by filter name.
+std::map<std::string, double> demo_errors(const std::string& out) {
+  std::map<std::string, double> errors;
+  std::istringstream lines(out);
+  const std::vector<std::string>& names = paper_filter_names();
+  for (std::string line; std::getline(lines, line);) {
+    std::string name = line.substr(0, 12);  // the filter column
+    name.erase(name.find_last_not_of(' ') + 1);
+    if (std::find(names.begin(), names.end(), name) == names.end()) continue;
+    std::istringstream row(line.substr(12));
+    std::string parameter;
+    double mm = -1;
+    row >> parameter >> mm;
+    errors[name] = mm;
+  }
+  return errors;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+}  // namespace
+
+TEST(Cli, DemoRegistersWithTheFourteenFiltersAndDrawsAPng) {
+  const std::string dir = test::temp_dir() + "/demo-out";
+  const CliRun r = run("demo --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::map<std::string, double> errors = demo_errors(r.out);
+  ASSERT_EQ(errors.size(), 14u) << r.out;
+  std::vector<double> robust;
+  for (const auto& [name, mm] : errors)
+    if (name != "L2") robust.push_back(mm);
+  EXPECT_LT(median(robust), errors.at("L2")) << r.out;
+  EXPECT_LT(errors.at("Var. Trim."), 50) << r.out;  // 5 cm, from a start 0.5 m and 4.5 degrees off
+  EXPECT_LT(errors.at("Cauchy MAD"), 50) << r.out;
+  EXPECT_TRUE(contains(r.out, "best: ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "picture: " + dir + "/demo.png")) << r.out;
+  std::ifstream png(dir + "/demo.png", std::ios::binary);
+  std::string magic(8, '\0');
+  png.read(magic.data(), 8);
+  EXPECT_EQ(magic, std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+TEST(Cli, DemoWithoutGnuplotStillPrintsTheTable) {
+  const std::string dir = test::temp_dir() + "/demo-no-gnuplot";
+  const CliRun r = run("demo --environment unstructured --gnuplot /nonexistent/gnuplot --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(demo_errors(r.out).size(), 14u) << r.out;
+  EXPECT_TRUE(contains(r.out, "picture skipped: gnuplot ('/nonexistent/gnuplot') cannot be run")) << r.out;
+  EXPECT_FALSE(std::ifstream(dir + "/demo.png").good());
+}
+
+TEST(Cli, DemoUnknownEnvironmentIsAClearError) {
+  const CliRun r = run("demo --environment moon");
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(contains(r.out, "moon not in {structured,semi-structured,unstructured}")) << r.out;
 }
