@@ -248,7 +248,8 @@ std::string write_picture(const DemoOptions& o, const DemoPair& pair, const Eige
 
 void run(const DemoOptions& o) {
   const DemoPair pair = simulate_pair(o);
-  // The study's start of pair 0, perturbation K (Plan::initial): the paper's 1 m ball and 0-25 degrees.
+  // The study's start of pair 0, perturbation K (Plan::initial): the paper's perturbation (Experiments section:
+  // a translation in a 1 m ball, a rotation of 0-25 degrees).
   const std::uint64_t start_seed = derive_seed(derive_seed(o.seed, 1000), static_cast<std::uint64_t>(o.perturbation));
   const Eigen::Isometry3d initial = pair.truth * random_perturbation(start_seed, 1.0, 25.0);
   std::printf("robicp demo: %s (seed %llu), reading scan %d onto reference scan %d, overlap %.0f %%\n",
