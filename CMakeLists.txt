@@ -32,7 +32,8 @@ foreach(part ${ROBICP_PARTS})
     continue()
   endif()
   add_library(robicp_${part} OBJECT ${part_sources})
-  target_include_directories(robicp_${part} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  target_include_directories(robicp_${part} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # private headers across stages
   target_link_libraries(robicp_${part} PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann yaml-cpp)
   target_compile_options(robicp_${part} PRIVATE -Wall -Wextra)
   list(APPEND ROBICP_OBJECTS $<TARGET_OBJECTS:robicp_${part}>)

@@ -27,7 +27,7 @@ foreach(src ${ROBICP_TESTS})
       target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src/pipeline/presets.cpp)
     endif()
     target_link_libraries(${name} PRIVATE Eigen3::Eigen nanoflann::nanoflann yaml-cpp GTest::gtest_main)
-    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/include)
+    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)  # stage tests may test private headers
   else()
     target_link_libraries(${name} PRIVATE robicp robicp_datasets GTest::gtest_main)
     if(stage MATCHES "^study")

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <vector>
 
-#include "robicp/outliers/paper_filters.hpp"
+#include "robicp/pipeline/presets.hpp"
 #include "robicp/util/transform_file.hpp"
 #include "support/test_support.hpp"
 

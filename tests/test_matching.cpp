@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include "robicp/matching/kdtree.hpp"
-#include "robicp/matching/tracked_knn.hpp"
+#include "matching/tracked_knn.hpp"
 #include "robicp/util/random.hpp"
 #include "support/test_support.hpp"
 

@@ -10,14 +10,14 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "robicp/datasets/perturbation.hpp"
+#include "robicp/datasets/sim/simulated_dataset.hpp"
 #include "robicp/error.hpp"
-#include "robicp/outliers/paper_filters.hpp"
 #include "robicp/pipeline/config.hpp"
-#include "robicp/study/report/gnuplot.hpp"
+#include "robicp/pipeline/presets.hpp"
 #include "robicp/study/report/table.hpp"
 #include "robicp/study/report/toy.hpp"
-#include "robicp/study/sim/simulated_dataset.hpp"
-#include "robicp/util/perturbation.hpp"
+#include "robicp/support/gnuplot.hpp"
 #include "robicp/util/random.hpp"
 
 namespace robicp::cli {
@@ -91,7 +91,7 @@ std::vector<DemoRow> register_all(const DemoPair& pair, const Eigen::Isometry3d&
   const std::uint64_t pair_seed = derive_seed(seed, 5000);  // the study's seeds of pair 0's preprocessing
   const auto ref = prepare.prepare_reference(pair.reference, derive_seed(pair_seed, 1));
   const PointCloud reading = prepare.filter_reading(pair.reading, derive_seed(pair_seed, 2));
-  const auto start = prepare.match_start(reading, *ref, initial);
+  const auto start = prepare.prepare_start(reading, *ref, initial);
   *reference_points = ref->cloud.size();
   *reading_points = reading.size();
   std::vector<DemoRow> rows;
@@ -176,7 +176,7 @@ std::string panel_title(const std::string& what, double dt, double dtheta) {
 // One top view: the reference slice (data block 0) in grey and a reading (block `block`) in `colour`.
 std::string map_panel(double x0, const std::string& title, int block, const std::string& colour) {
   std::ostringstream s;
-  s << "set origin " << x0 << ", 0.42\nset title " << report::quoted(title) << "\n"
+  s << "set origin " << x0 << ", 0.42\nset title " << quoted(title) << "\n"
     << "plot 'demo.dat' index 0 using 1:2 with points pt 7 ps 0.12 lc rgb '#a8a8a8' notitle, \\\n"
     << "     '' index " << block << " using 1:2 with points pt 7 ps 0.12 lc rgb '" << colour << "' notitle, \\\n"
     << "     NaN with points pt 7 ps 1.5 lc rgb '#a8a8a8' title 'reference', \\\n"
@@ -189,7 +189,7 @@ std::string demo_script(const std::string& terminal, const std::string& title, d
                         const std::vector<std::string>& titles, double min_mm) {
   std::ostringstream s;
   s << "set encoding utf8\nset terminal " << terminal << " size 1800,1300 font 'Sans,13'\nset output 'demo.png'\n"
-    << "set multiplot title " << report::quoted(title) << " font ',17'\n"
+    << "set multiplot title " << quoted(title) << " font ',17'\n"
     << "set size ratio -1 0.333, 0.54\nset xrange [" << -radius << ":" << radius << "]\nset yrange [" << -radius
     << ":" << radius << "]\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset key top left box opaque\nset grid\n"
     << map_panel(0.0, titles[0], 1, "#ff7f0e") << map_panel(0.333, titles[1], 2, "#d62728")
@@ -213,7 +213,7 @@ const DemoRow& row_of(const std::vector<DemoRow>& rows, const std::string& filte
 // when gnuplot cannot be run.
 std::string write_picture(const DemoOptions& o, const DemoPair& pair, const Eigen::Isometry3d& initial,
                           const std::vector<DemoRow>& rows) {
-  const report::Gnuplot g(o.gnuplot);
+  const Gnuplot g(o.gnuplot);
   try {
     g.check_available();
   } catch (const Error&) {
@@ -226,7 +226,7 @@ std::string write_picture(const DemoOptions& o, const DemoPair& pair, const Eige
   if (!std::filesystem::create_directories(dir, ec) && ec) throw Error(o.out + ": cannot create the folder: " + ec.message());
   const DemoRow &l2 = row_of(rows, "L2"), &robust = best_row(rows, true);
   const Eigen::Isometry3d identity = Eigen::Isometry3d::Identity();
-  report::write_text((dir / "demo.dat").string(),
+  write_text((dir / "demo.dat").string(),
                      top_view(pair.reference, identity, 2) + top_view(pair.reading, initial, 2) +
                          top_view(pair.reading, l2.result.transform, 2) +
                          top_view(pair.reading, robust.result.transform, 2) +
@@ -240,7 +240,7 @@ std::string write_picture(const DemoOptions& o, const DemoPair& pair, const Eige
   std::snprintf(title, sizeof title, "robicp demo: %s (seed %llu), scan %d onto scan %d; top views of %.1f m below to %.1f m "
                 "above the scanner", pair.dataset.c_str(), static_cast<unsigned long long>(o.seed), pair.reading_index,
                 pair.reference_index, -kSliceLow, kSliceHigh);
-  report::write_text((dir / "demo.gp").string(), demo_script(g.png_terminal(), title, view_radius(pair.reference), titles,
+  write_text((dir / "demo.gp").string(), demo_script(g.png_terminal(), title, view_radius(pair.reference), titles,
                                  std::max(1e3 * best_row(rows, false).dt, 0.1)));
   g.run((dir / "demo.gp").string());
   return (dir / "demo.png").string();

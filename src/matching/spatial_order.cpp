@@ -3,7 +3,7 @@
 #include <limits>
 #include <utility>
 
-#include "robicp/matching/tracked_knn.hpp"
+#include "tracked_knn.hpp"
 
 namespace robicp {
 

@@ -1,4 +1,4 @@
-#include "robicp/matching/tracked_knn.hpp"
+#include "tracked_knn.hpp"
 
 #include <cstdint>
 #include <cstring>

@@ -2,7 +2,7 @@
 // What Icp::prepare_start keeps of a start (private to the pipeline, so the public header needs no TrackedKnn).
 #include <Eigen/Core>
 
-#include "robicp/matching/tracked_knn.hpp"
+#include "matching/tracked_knn.hpp"
 #include "robicp/pipeline/icp.hpp"
 
 namespace robicp {
