@@ -40,7 +40,7 @@ study::Plan make_plan(const StudyOptions& o) {
 }
 
 void add_plan_options(CLI::App* cmd, StudyOptions& o) {
-  cmd->add_option("--preset", o.preset, "smoke (~1 min), quick (~20 min), paper (2 359 296 registrations)")
+  cmd->add_option("--preset", o.preset, "smoke (~1 min), quick (~6 min on 2 cores), paper (2 359 296 registrations)")
       ->check(CLI::IsMember({"smoke", "quick", "paper"}))->capture_default_str();
   cmd->add_option("--source", o.sources, "sim:ENV (structured, semi-structured, unstructured), eth:DIR, list:POSEFILE, derived:CLOUD; repeatable");
   cmd->add_option("--filter", o.filters, "only these of the paper's filters (e.g. \"Cauchy MAD\"); repeatable");

@@ -1,7 +1,7 @@
 # bench/peers: robicp vs Open3D vs PCL (ROBICP_BUILD_PEERS). Debian 12: libopen3d-dev 0.16, libpcl-dev 1.13.
 find_package(Open3D REQUIRED)
 # Debian's PCLConfig loads VTK (features -> 2d -> vtk), whose VTK::mpi target links MPI::MPI_C without
-# finding MPI: define it first (we use no VTK; Debian bug workaround).
+# finding MPI: define it first (robicp uses no VTK; a Debian packaging bug).
 if(NOT TARGET MPI::MPI_C)
   find_package(MPI QUIET COMPONENTS C)
   if(NOT TARGET MPI::MPI_C)

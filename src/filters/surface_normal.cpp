@@ -231,7 +231,7 @@ ModuleSpec SurfaceNormalFilter::spec() {
           "Normals (smallest-eigenvalue eigenvector) and other statistics from each point's k nearest neighbours",
           {int_param("knn", 5, "number of nearest neighbours, the point itself included", 3, 2147483647),
            double_param("maxDist", inf, "maximum distance of a neighbour (m)", 0, inf),
-           double_param("epsilon", 0, "approximation of the neighbour search (ours is exact)", 0, inf),
+           double_param("epsilon", 0, "approximation of the neighbour search (robicp's is exact)", 0, inf),
            bool_param("keepNormals", true, "add the normals"),
            bool_param("keepDensities", false, "add 'densities': neighbours per m^3"),
            bool_param("keepEigenValues", false, "add 'eigValues' (3, ascending)"),

@@ -11,14 +11,14 @@ namespace robicp {
 struct SurfaceNormalOptions {
   int knn = 5;                                          // neighbours, the point itself included (>= 3)
   float max_dist = std::numeric_limits<float>::infinity();  // farther neighbours are ignored
-  float epsilon = 0;  // libpointmatcher's approximate search; ours is exact, which satisfies any epsilon
+  float epsilon = 0;  // libpointmatcher's approximate search; the search here is exact, which satisfies any epsilon
   bool keep_normals = true;        // -> PointCloud::normals
   bool keep_densities = false;     // -> "densities" (1 x N)
   bool keep_eigen_values = false;  // -> "eigValues" (3 x N, ascending)
   bool keep_eigen_vectors = false; // -> "eigVectors" (9 x N, eigenvectors column after column)
   bool keep_matched_ids = false;   // -> "matchedIds" (knn x N, -1 where fewer neighbours were found)
   bool keep_mean_dist = false;     // -> "meanDists" (1 x N)
-  bool sort_eigen = false;         // accepted; our solver always returns ascending eigenvalues
+  bool sort_eigen = false;         // accepted; the eigen solver always returns ascending eigenvalues
   bool smooth_normals = false;     // average each normal with its neighbours' (sign-aligned)
 };
 

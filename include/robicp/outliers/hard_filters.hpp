@@ -9,7 +9,7 @@
 //   VarTrimmedDistOutlierFilter  minRatio, maxRatio in (0, 1] [0.4, 1], minRatio <= maxRatio; lambda >= 0 [2.35]
 //                                                          Trimmed at the f minimizing FRMSD (Phillips 2007)
 // All weigh point-to-point distances, like libpointmatcher's. libpointmatcher's VarTrimmed defaults are
-// minRatio 0.05, maxRatio 0.99; ours are the paper's bounds (the dataset's overlap range, 40 %-100 %).
+// minRatio 0.05, maxRatio 0.99; robicp's are the paper's bounds (the dataset's overlap range, 40 %-100 %).
 #include <memory>
 
 #include "robicp/outliers/outlier_filter.hpp"

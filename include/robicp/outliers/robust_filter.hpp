@@ -23,7 +23,7 @@
 //
 // Berg (libpointmatcher's constructor, OutlierFiltersImpl.cpp, `if (scaleEstimator == "berg")`): `tuning` is
 // the target scale sigma*, and k is fixed from Bergstrom 2014: Cauchy 4.3040, Tukey 7.0589, Huber 2.0138.
-// For the other functions libpointmatcher leaves k = tuning (= sigma*); we do the same. The paper's
+// For the other functions libpointmatcher leaves k = tuning (= sigma*), and so does robicp. The paper's
 // "Cauchy Berg" is robustFct = cauchy, scaleEstimator = berg, tuning = sigma*.
 //
 // Differences from libpointmatcher, all deliberate:

@@ -19,7 +19,7 @@
 namespace robicp::robust {
 
 // L1's weight 1/|e| is infinite at e = 0 (Table I; paper Fig. 1: "L1 gives an infinite weight to a point
-// directly on top of a reference point"). We use 1 / max(|e|, kL1MinError) instead: the weight is capped
+// directly on top of a reference point"). robicp uses 1 / max(|e|, kL1MinError) instead: the weight is capped
 // at 1e6, well below float overflow. With s = 1 the cap is 1 um, below the resolution of float distances
 // at scan ranges, so it never changes a real match.
 constexpr double kL1MinError = 1e-6;
