@@ -37,10 +37,18 @@ foreach(part ${ROBICP_PARTS})
   target_compile_options(robicp_${part} PRIVATE -Wall -Wextra)
   list(APPEND ROBICP_OBJECTS $<TARGET_OBJECTS:robicp_${part}>)
 endforeach()
-# The kd-tree's searches have an AVX2 copy, chosen at run time (src/matching/search_avx2.cpp).
+# The kd-tree's searches have an AVX2 copy, chosen at run time (src/matching/search_avx2.cpp), on x86-64 only.
+# ROBICP_PORTABLE_SEARCH builds only the plain C++ copy (simd_lanes_portable.hpp, what non-x86 CPUs run).
+option(ROBICP_PORTABLE_SEARCH "kd-tree searches in plain C++ only, no SSE2 / AVX2" OFF)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mavx2 ROBICP_HAVE_MAVX2)
-if(ROBICP_HAVE_MAVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+check_cxx_compiler_flag(-ffp-contract=off ROBICP_HAVE_FP_CONTRACT_OFF)
+if(ROBICP_HAVE_FP_CONTRACT_OFF)  # no fused multiply-add in the lane loops: the same bits as the SSE copy
+  target_compile_options(robicp_matching PRIVATE -ffp-contract=off)
+endif()
+if(ROBICP_PORTABLE_SEARCH)
+  target_compile_definitions(robicp_matching PRIVATE ROBICP_PORTABLE_SEARCH)
+elseif(ROBICP_HAVE_MAVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(src/matching/search_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
   target_compile_definitions(robicp_matching PRIVATE ROBICP_KDTREE_AVX2)
 endif()

@@ -102,10 +102,10 @@ struct ListType {
 };
 
 // Calls f(ListType<List>{}) with this copy's SIMD list for k in [1, 32]: with AVX2, one SSE vector up to k = 4
-// and 8-lane vectors above; else SSE vectors.
+// and 8-lane vectors above; else 4-lane vectors (SSE or simd_lanes_portable.hpp).
 template <class F>
 void with_simd_list(int k, F&& f) {
-#if defined(__AVX2__)
+#if defined(ROBICP_SIMD_AVX2)
   if (k <= 4) return f(ListType<SimdKBest<Lanes4, 1>>{});
   switch ((k + 7) / 8) {
     case 1: return f(ListType<SimdKBest<Lanes8, 1>>{});

@@ -2,9 +2,14 @@
 // The SIMD shim of the searches, in namespace ROBICP_ISA (search_kernels.hpp): Float8 (8 float lanes, for the
 // walk and the leaf scan) and the lane vectors of the sorted k-best lists (Lanes4: SSE, Lanes8: AVX2). Lane-wise
 // IEEE operations only, so every copy computes the same bits. Masks of Float8 are 8-bit lane sets (bit l: lane l).
+// SSE2 / AVX2 intrinsics where the CPU is x86, else (or with ROBICP_PORTABLE_SEARCH) simd_lanes_portable.hpp.
+#if defined(__SSE2__) && !defined(ROBICP_PORTABLE_SEARCH)
+#define ROBICP_SIMD_SSE2 1
 #include <emmintrin.h>
 #if defined(__AVX2__)
+#define ROBICP_SIMD_AVX2 1
 #include <immintrin.h>
+#endif
 #endif
 
 namespace robicp::detail::ROBICP_ISA {
@@ -16,7 +21,24 @@ inline int lane_count(unsigned m) {
   return static_cast<int>((m + (m >> 4)) & 0x0fu);
 }
 
-#if defined(__AVX2__)
+// The first `lanes` entries of one vector of a k-best list (slots, distances) as the caller's ids (-1 and +inf
+// where empty).
+inline void write_lanes(const int* slots, const float* d2, int lanes, const int* original, int* ids, float* out) {
+  for (int j = 0; j < lanes; ++j) {
+    const int s = slots[j];
+    ids[j] = s < 0 ? -1 : original[s];
+    out[j] = s < 0 ? __builtin_inff() : d2[j];
+  }
+}
+
+}  // namespace robicp::detail::ROBICP_ISA
+
+#if !defined(ROBICP_SIMD_SSE2)
+#include "simd_lanes_portable.hpp"
+#else
+namespace robicp::detail::ROBICP_ISA {
+
+#if defined(ROBICP_SIMD_AVX2)
 struct Float8 {  // one AVX register
   __m256 v;
   static Float8 load(const float* p) { return {_mm256_load_ps(p)}; }  // 32-byte aligned
@@ -106,18 +128,12 @@ struct Lanes4 {
   static I zero_carry(I) { return _mm_setzero_si128(); }
   static D zero_carry(D) { return _mm_setzero_ps(); }
 
-  // The first `lanes` entries of one vector of the list (slots, distances) as the caller's ids (-1 and +inf
-  // where empty).
   static void write_answer(const int* slots, const float* d2, int lanes, const int* original, int* ids, float* out) {
-    for (int j = 0; j < lanes; ++j) {
-      const int s = slots[j];
-      ids[j] = s < 0 ? -1 : original[s];
-      out[j] = s < 0 ? __builtin_inff() : d2[j];
-    }
+    write_lanes(slots, d2, lanes, original, ids, out);
   }
 };
 
-#if defined(__AVX2__)
+#if defined(ROBICP_SIMD_AVX2)
 struct Lanes8 {
   static constexpr int kWidth = 8;
   using D = __m256;
@@ -173,3 +189,4 @@ struct Lanes8 {
 #endif
 
 }  // namespace robicp::detail::ROBICP_ISA
+#endif  // ROBICP_SIMD_SSE2

@@ -7,12 +7,15 @@
 
 namespace robicp {
 
-using detail::Float4;
-
 namespace {
 constexpr int kMaxTracked = 65;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kReach = 1.25f;  // search radius / max_dist
+#if defined(ROBICP_TRACKING_SSE)
+constexpr bool kFourLanes = true;
+#else
+constexpr bool kFourLanes = false;  // tracking_test.hpp's Float4 needs SSE
+#endif
 
 // A tracked set of 4 sorted by its new distances d: a 5-comparator sorting network on keys (distance bits, member
 // index), which orders as a stable insertion sort does, without its data-dependent branches. Invalid members
@@ -41,6 +44,9 @@ int sorted_four(const float* d, const int* t_ids, int* ids, float* d2) {
   return members;
 }
 
+#if defined(ROBICP_TRACKING_SSE)
+using detail::Float4;
+
 // Columns c .. c + 3 of a 3 x N column-major float matrix (12 floats from p) as x, y, z lanes.
 void columns4(const float* p, Float4* xyz) {
   const __m128 a = _mm_loadu_ps(p), b = _mm_loadu_ps(p + 4), c = _mm_loadu_ps(p + 8);  // x0y0z0x1 y1z1x2y2 z2x3y3z3
@@ -58,6 +64,7 @@ void members4(const float* t, Float4 (*xyz)[4]) {
     for (int d = 0; d < 3; ++d) xyz[d][l] = _mm_loadu_ps(t + 12 * l + 4 * d);
   for (int d = 0; d < 3; ++d) _MM_TRANSPOSE4_PS(xyz[d][0].v, xyz[d][1].v, xyz[d][2].v, xyz[d][3].v);
 }
+#endif
 
 // A tracked set of 4's new squared distances d and the outsiders' least distance, for one query (F = float) or
 // four (F = Float4, a query per lane).
@@ -184,17 +191,18 @@ bool TrackedKnn::reuse(const Matrix3Xf& queries, Index i, ThreeOfFour& three, fl
 }
 
 // The k = 3 test of query i and, where there are, the 3 after it (all lanes with a full set or not: the caller
-// reads only the full ones'), in SSE lanes; the last queries one at a time.
+// reads only the full ones'), in SSE lanes; the last queries (all without SSE) one at a time.
 void TrackedKnn::test_three_of_four(const Matrix3Xf& queries, Index i, ThreeOfFour& out) const {
   const float* td = tracked_d_.data() + i * 4;
   out.begin = i;
-  if (i + 4 > queries.cols()) {
+  if (!kFourLanes || i + 4 > queries.cols()) {
     out.lanes = 1;
     const auto* member = reinterpret_cast<const float(*)[4]>(tracked_xyz_.data() + i * 12);
     four_member_distances(queries.col(i).data(), anchors_.col(i).data(), member, td[3], out.d[0], out.outsider_min[0]);
     out.passes = detail::three_of_four_are_nearest(out.d[0], out.outsider_min[0], max_dist_, true, out.bound[0]);
     return;
   }
+#if defined(ROBICP_TRACKING_SSE)
   out.lanes = 4;
   Float4 q[3], anchor[3], member[3][4], d[4], outsider_min, bound;
   columns4(queries.col(i).data(), q);
@@ -208,6 +216,7 @@ void TrackedKnn::test_three_of_four(const Matrix3Xf& queries, Index i, ThreeOfFo
   _MM_TRANSPOSE4_PS(d[0].v, d[1].v, d[2].v, d[3].v);  // back to query by query
   for (int l = 0; l < 4; ++l) _mm_storeu_ps(out.d[l], d[l].v);
   out.passes = static_cast<unsigned>(_mm_movemask_ps(passes.v));
+#endif
 }
 
 // The members' new squared distances from q, closest first (equal ones in tracked order), into ids / d2; returns

@@ -1,8 +1,12 @@
 #pragma once
 // TrackedKnn's skip test, written once for one query (float) and for four at a time (Float4, SSE lanes): whether
 // the tracked neighbours are still the answer after the query moved. Both forms run the same float operations in
-// the same order, so a query gets the same verdict and bound in either.
+// the same order, so a query gets the same verdict and bound in either. Float4 needs SSE: without it (or with
+// ROBICP_PORTABLE_SEARCH) TrackedKnn tests one query at a time.
+#if defined(__SSE2__) && !defined(ROBICP_PORTABLE_SEARCH)
+#define ROBICP_TRACKING_SSE 1
 #include <xmmintrin.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +14,7 @@
 
 namespace robicp::detail {
 
+#if defined(ROBICP_TRACKING_SSE)
 struct Float4 {
   __m128 v;
   Float4() = default;
@@ -27,6 +32,7 @@ struct Float4 {
 inline Float4 min_of(Float4 a, Float4 b) { return _mm_min_ps(b.v, a.v); }
 inline Float4 max_of(Float4 a, Float4 b) { return _mm_max_ps(b.v, a.v); }
 inline Float4 sqrt_of(Float4 a) { return _mm_sqrt_ps(a.v); }
+#endif
 inline float min_of(float a, float b) { return std::min(a, b); }
 inline float max_of(float a, float b) { return std::max(a, b); }
 inline float sqrt_of(float a) { return std::sqrt(a); }
