@@ -4,18 +4,14 @@
 #include <memory>
 
 #include "keep_if.hpp"
-#include "robicp/error.hpp"
+#include "util/descriptors.hpp"
 
 namespace robicp {
 
 MaxDensityFilter::MaxDensityFilter(double max_density) : max_density_(max_density) {}
 
 void MaxDensityFilter::apply(PointCloud& cloud, Rng& rng) const {
-  if (!cloud.has("densities"))
-    throw Error(
-        "MaxDensityDataPointsFilter: the cloud has no 'densities' descriptor; put SurfaceNormalDataPointsFilter "
-        "with keepDensities: 1 before it");
-  const Eigen::MatrixXf& density = cloud.descriptor("densities");
+  const Eigen::MatrixXf& density = require_descriptor(cloud, "densities", "MaxDensityDataPointsFilter", 1);
   keep_if(cloud, [&](Index i) { return keeps(density(0, i), rng); });
 }
 

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "robicp/error.hpp"
+#include "util/descriptors.hpp"
 
 namespace robicp {
 
@@ -11,14 +11,8 @@ void ObservationDirectionFilter::apply(PointCloud& cloud, Rng&) const {
 }
 
 void OrientNormalsFilter::apply(PointCloud& cloud, Rng&) const {
-  if (!cloud.has_normals() && !cloud.empty())
-    throw Error("OrientNormalsDataPointsFilter: the cloud has no normals; put SurfaceNormalDataPointsFilter before it");
-  if (!cloud.has("observationDirections"))
-    throw Error(
-        "OrientNormalsDataPointsFilter: the cloud has no 'observationDirections' descriptor; put "
-        "ObservationDirectionDataPointsFilter before it");
-  const Eigen::MatrixXf& dirs = cloud.descriptor("observationDirections");
-  if (dirs.rows() != 3) throw Error("OrientNormalsDataPointsFilter: 'observationDirections' must have 3 rows");
+  require_normals(cloud, "OrientNormalsDataPointsFilter");
+  const Eigen::MatrixXf& dirs = require_descriptor(cloud, "observationDirections", "OrientNormalsDataPointsFilter", 3);
   for (Index i = 0; i < cloud.size(); ++i) {
     const float dot = cloud.normals.col(i).dot(dirs.col(i));
     if (toward_center_ ? dot < 0 : dot > 0) cloud.normals.col(i) *= -1.f;
