@@ -6,14 +6,14 @@
 #include <numeric>
 
 #include "keep_if.hpp"
+#include "random_subset.hpp"
 
 namespace robicp {
 
 RandomSamplingFilter::RandomSamplingFilter(double prob, SamplingMethod method) : prob_(prob), method_(method) {}
 
-// round(prob * N) distinct indices, uniformly (partial Fisher-Yates), returned in increasing order.
-static std::vector<Index> exact_sample(Index n, double prob, Rng& rng) {
-  const Index m = std::min(n, static_cast<Index>(std::llround(prob * static_cast<double>(n))));
+std::vector<Index> random_subset(Index n, Index m, Rng& rng) {
+  m = std::min(n, m);
   std::vector<Index> ids(static_cast<size_t>(n));
   std::iota(ids.begin(), ids.end(), Index{0});
   for (Index i = 0; i < m; ++i) {
@@ -27,7 +27,8 @@ static std::vector<Index> exact_sample(Index n, double prob, Rng& rng) {
 
 void RandomSamplingFilter::apply(PointCloud& cloud, Rng& rng) const {
   if (method_ == SamplingMethod::ExactCount) {
-    cloud.select(exact_sample(cloud.size(), prob_, rng));
+    const Index n = cloud.size();  // round(prob * N) points
+    cloud.select(random_subset(n, static_cast<Index>(std::llround(prob_ * static_cast<double>(n))), rng));
     return;
   }
   // libpointmatcher's method 0 (one draw per point); its cap of floor(prob N) + 1 points is left out, as it
