@@ -1,9 +1,16 @@
 // register_data_filters: every stage-1 module, under libpointmatcher's name.
 #include "robicp/filters/crop.hpp"
 #include "robicp/filters/data_filter.hpp"
+#include "robicp/filters/distance_limit.hpp"
+#include "robicp/filters/fix_step_sampling.hpp"
 #include "robicp/filters/max_density.hpp"
+#include "robicp/filters/max_point_count.hpp"
+#include "robicp/filters/max_quantile_on_axis.hpp"
 #include "robicp/filters/orientation.hpp"
 #include "robicp/filters/random_sampling.hpp"
+#include "robicp/filters/sampling_surface_normal.hpp"
+#include "robicp/filters/shadow.hpp"
+#include "robicp/filters/simple_sensor_noise.hpp"
 #include "robicp/filters/surface_normal.hpp"
 #include "robicp/filters/voxel_grid.hpp"
 
@@ -21,6 +28,13 @@ void register_data_filters(Registry<DataFilter>& registry) {
   registry.add(ObservationDirectionFilter::spec(), ObservationDirectionFilter::create);
   registry.add(OrientNormalsFilter::spec(), OrientNormalsFilter::create);
   registry.add(IdentityFilter::spec(), IdentityFilter::create);
+  registry.add(SamplingSurfaceNormalFilter::spec(), SamplingSurfaceNormalFilter::create);
+  registry.add(MaxQuantileOnAxisFilter::spec(), MaxQuantileOnAxisFilter::create);
+  registry.add(MaxPointCountFilter::spec(), MaxPointCountFilter::create);
+  registry.add(FixStepSamplingFilter::spec(), FixStepSamplingFilter::create);
+  registry.add(DistanceLimitFilter::spec(), DistanceLimitFilter::create);
+  registry.add(ShadowFilter::spec(), ShadowFilter::create);
+  registry.add(SimpleSensorNoiseFilter::spec(), SimpleSensorNoiseFilter::create);
 }
 
 }  // namespace robicp

@@ -1,0 +1,213 @@
+#include "robicp/filters/sampling_surface_normal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "pca.hpp"
+
+namespace robicp {
+
+namespace {
+
+// A point and its column in the cloud, moved around by the split (contiguous, so the partitions stay in cache).
+struct Item {
+  Eigen::Vector3f p;
+  int id;
+};
+
+// The items [first, last) of one leaf box, and what their PCA gives.
+struct Box {
+  int first = 0, last = 0;
+  int representative = 0;  // lowest column among the box's points
+  bool fit = false;        // kept: narrow enough and, if eigen descriptors are asked for, a surface
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+  Pca pca;
+  int size() const { return last - first; }
+};
+
+// The finite points as items; a non-finite point has no box and is dropped (libpointmatcher's split assumes none).
+std::vector<Item> finite_items(const Matrix3Xf& points) {
+  std::vector<Item> items;
+  items.reserve(static_cast<size_t>(points.cols()));
+  for (Index i = 0; i < points.cols(); ++i)
+    if (points.col(i).allFinite()) items.push_back({points.col(i), static_cast<int>(i)});
+  return items;
+}
+
+// libpointmatcher's argMax: the first axis of largest positive extent, x if none.
+int widest_axis(const Eigen::Vector3f& extent) {
+  int axis = 0;
+  float best = 0;
+  for (int a = 0; a < 3; ++a)
+    if (extent[a] > best) best = extent[a], axis = a;
+  return axis;
+}
+
+// Cuts [first, last) at the median of the box's widest side until a part has at most knn items; the left part
+// takes the larger half. Ties on the coordinate are broken by the column, so the boxes do not depend on the
+// standard library's nth_element.
+void split(std::vector<Item>& items, int first, int last, Eigen::Vector3f lo, Eigen::Vector3f hi, int knn,
+           std::vector<Box>& boxes) {
+  const int count = last - first;
+  if (count <= knn) {
+    Box box;
+    box.first = first, box.last = last;
+    boxes.push_back(box);
+    return;
+  }
+  const int axis = widest_axis(hi - lo);
+  const int mid = first + (count - count / 2);
+  std::nth_element(items.begin() + first, items.begin() + mid, items.begin() + last,
+                   [axis](const Item& a, const Item& b) {
+                     return a.p[axis] < b.p[axis] || (a.p[axis] == b.p[axis] && a.id < b.id);
+                   });
+  const float cut = items[static_cast<size_t>(mid)].p[axis];
+  Eigen::Vector3f left_hi = hi, right_lo = lo;
+  left_hi[axis] = cut;
+  right_lo[axis] = cut;
+  split(items, first, mid, lo, left_hi, knn, boxes);
+  split(items, mid, last, right_lo, hi, knn, boxes);
+}
+
+// The box's PCA (relative to its first point) and whether it is kept.
+void analyse_box(const std::vector<Item>& items, const SamplingSurfaceNormalOptions& o, Box& box) {
+  const Item* it = items.data() + box.first;
+  const bool eigen = o.keep_normals || o.keep_eigen_values || o.keep_eigen_vectors;
+  Eigen::Vector3f lo = it[0].p, hi = it[0].p;
+  int rep = it[0].id;
+  for (int j = 1; j < box.size(); ++j) {
+    lo = lo.cwiseMin(it[j].p), hi = hi.cwiseMax(it[j].p);
+    rep = std::min(rep, it[j].id);
+  }
+  box.representative = rep;
+  box.pca = analyse_points([it](int j) { return it[j].p; }, box.size(), it[0].p, eigen ? Need::kEigen : Need::kDensity);
+  box.mean = it[0].p + box.pca.mean_offset;
+  box.fit = !((hi - lo).maxCoeff() > o.max_box_dim) && !(eigen && box.pca.degenerate);
+}
+
+// The descriptors the filter writes, one column per kept point, from its box.
+struct NewDescriptors : PcaDescriptors<SamplingSurfaceNormalOptions> {
+  using PcaDescriptors::PcaDescriptors;
+  void write(Index col, const Box& box) {
+    write_eigen(col, box.pca);
+    // Without an eigen descriptor a flat box is kept, and its density may be infinite, as in libpointmatcher.
+    if (o.keep_densities) densities(0, col) = sphere_density(box.size(), box.pca.radius);
+  }
+};
+
+// samplingMethod 0: each point of a kept box survives with probability ratio, in column order (one draw per
+// such point), with its own other descriptors and its box's new ones.
+void sample_points(PointCloud& cloud, const std::vector<Item>& items, const std::vector<Box>& boxes,
+                   const SamplingSurfaceNormalOptions& o, Rng& rng) {
+  std::vector<int> box_of(static_cast<size_t>(cloud.size()), -1);
+  for (size_t b = 0; b < boxes.size(); ++b)
+    if (boxes[b].fit)
+      for (int j = boxes[b].first; j < boxes[b].last; ++j)
+        box_of[static_cast<size_t>(items[static_cast<size_t>(j)].id)] = static_cast<int>(b);
+  std::vector<Index> keep;
+  keep.reserve(static_cast<size_t>(o.ratio * static_cast<double>(cloud.size())) + 16);
+  for (Index i = 0; i < cloud.size(); ++i)
+    if (box_of[static_cast<size_t>(i)] >= 0 && rng.uniform() < o.ratio) keep.push_back(i);
+  NewDescriptors out(o, static_cast<Index>(keep.size()));
+  for (size_t j = 0; j < keep.size(); ++j)
+    out.write(static_cast<Index>(j), boxes[static_cast<size_t>(box_of[static_cast<size_t>(keep[j])])]);
+  cloud.select(keep);
+  out.move_into(cloud);
+}
+
+// Column `col` of `out`: the mean of `in` over the box's points, or the representative's column.
+void merge_column(const Eigen::MatrixXf& in, const std::vector<Item>& items, const Box& box, bool average,
+                  Eigen::MatrixXf& out, Index col) {
+  if (!average) {
+    out.col(col) = in.col(box.representative);
+    return;
+  }
+  Eigen::VectorXf sum = Eigen::VectorXf::Zero(in.rows());
+  for (int j = box.first; j < box.last; ++j) sum += in.col(items[static_cast<size_t>(j)].id);
+  out.col(col) = sum / static_cast<float>(box.size());
+}
+
+// samplingMethod 1: one point per kept box, its mean, at the place of its lowest column; the other descriptors
+// averaged over the box (averageExistingDescriptors) or taken from that point (libpointmatcher takes whichever
+// point its partition put first).
+void sample_boxes(PointCloud& cloud, const std::vector<Item>& items, std::vector<Box>& boxes,
+                  const SamplingSurfaceNormalOptions& o) {
+  boxes.erase(std::remove_if(boxes.begin(), boxes.end(), [](const Box& b) { return !b.fit; }), boxes.end());
+  std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.representative < b.representative; });
+  const Index m = static_cast<Index>(boxes.size());
+  PointCloud out;
+  out.points.resize(3, m);
+  NewDescriptors made(o, m);
+  for (Index b = 0; b < m; ++b) {
+    out.points.col(b) = boxes[static_cast<size_t>(b)].mean;
+    made.write(b, boxes[static_cast<size_t>(b)]);
+  }
+  const bool avg = o.average_existing_descriptors;
+  if (cloud.has_normals() && !o.keep_normals) {  // averaged as any descriptor: not re-normalised, as libpointmatcher
+    Eigen::MatrixXf merged(3, m);
+    for (Index b = 0; b < m; ++b) merge_column(cloud.normals, items, boxes[static_cast<size_t>(b)], avg, merged, b);
+    out.normals = merged;
+  }
+  for (const auto& [name, values] : cloud.descriptors) {
+    Eigen::MatrixXf merged(values.rows(), m);
+    for (Index b = 0; b < m; ++b) merge_column(values, items, boxes[static_cast<size_t>(b)], avg, merged, b);
+    out.descriptors[name] = std::move(merged);
+  }
+  made.move_into(out);
+  cloud = std::move(out);
+}
+
+}  // namespace
+
+SamplingSurfaceNormalFilter::SamplingSurfaceNormalFilter(SamplingSurfaceNormalOptions options) : o_(options) {
+  o_.knn = std::max(1, o_.knn);  // a box of one point is never split
+}
+
+void SamplingSurfaceNormalFilter::apply(PointCloud& cloud, Rng& rng) const {
+  if (cloud.empty()) return;
+  std::vector<Item> items = finite_items(cloud.points);
+  std::vector<Box> boxes;
+  boxes.reserve(items.size() / static_cast<size_t>(std::max(1, o_.knn / 2)) + 2);
+  if (!items.empty()) {
+    Eigen::Vector3f lo = items[0].p, hi = items[0].p;
+    for (const Item& it : items) lo = lo.cwiseMin(it.p), hi = hi.cwiseMax(it.p);
+    split(items, 0, static_cast<int>(items.size()), lo, hi, o_.knn, boxes);
+  }
+  for (Box& box : boxes) analyse_box(items, o_, box);
+  if (o_.sampling_method == 0) sample_points(cloud, items, boxes, o_, rng);
+  else sample_boxes(cloud, items, boxes, o_);
+}
+
+ModuleSpec SamplingSurfaceNormalFilter::spec() {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<ParamSpec> params = {
+      double_param("ratio", 0.5, "samplingMethod 0: probability of keeping a point", 0.0000001, 1.0),
+      int_param("knn", 7, "most points in a box, whose PCA gives their normal", 3, 2147483647),
+      int_param("samplingMethod", 0, "0: keep each point with probability ratio; 1: one mean per box", 0, 1),
+      double_param("maxBoxDim", inf, "boxes with a wider side are dropped (m)"),
+      bool_param("averageExistingDescriptors", true,
+                 "samplingMethod 1: average the other descriptors over the box (else keep one point's)")};
+  for (ParamSpec& switch_param : pca_switch_params("points per m^3 of the box"))
+    params.push_back(std::move(switch_param));
+  return {"SamplingSurfaceNormalDataPointsFilter",
+          "Subsampling and normals: splits space into boxes of at most knn points, a normal per box (PCA), then "
+          "keeps points at random or one mean per box",
+          std::move(params)};
+}
+
+std::unique_ptr<DataFilter> SamplingSurfaceNormalFilter::create(const Params& p) {
+  SamplingSurfaceNormalOptions o;
+  o.ratio = p.get_double("ratio");
+  o.knn = static_cast<int>(p.get_int("knn"));
+  o.sampling_method = static_cast<int>(p.get_int("samplingMethod"));
+  o.max_box_dim = static_cast<float>(p.get_double("maxBoxDim"));
+  o.average_existing_descriptors = p.get_bool("averageExistingDescriptors");
+  read_pca_switches(p, o);
+  return std::make_unique<SamplingSurfaceNormalFilter>(o);
+}
+
+}  // namespace robicp
