@@ -1,8 +1,14 @@
-// Speed of single stages: the point-to-plane solve, kNN queries and the all-kNN of SurfaceNormal.
+// Speed of single stages: the point-to-plane solve, kNN queries, the all-kNN of SurfaceNormal, and the data filters
+// of libpointmatcher's ICP suite with the suite's parameters.
 // Run: build/bench/bench_stages
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <memory>
+#include <string>
+
 #include "robicp/datasets/perturbation.hpp"
+#include "robicp/filters/data_filter.hpp"
 #include "robicp/filters/surface_normal.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/matching/kdtree.hpp"
@@ -93,8 +99,47 @@ void BM_MadScaleNthElement(benchmark::State& state) {
     benchmark::DoNotOptimize(*mid);
   }
 }
+
+// One data filter, built by the registry as a config names it, on outdoor scan 0 (a fresh copy per run, not timed);
+// `with_normals` gives the scan SurfaceNormal's normals (knn 10) first, as the suite's chains do.
+void BM_SuiteFilter(benchmark::State& state, const std::string& name, const std::map<std::string, std::string>& params,
+                    bool with_normals) {
+  Registry<DataFilter> registry("data filter");
+  register_data_filters(registry);
+  const std::unique_ptr<DataFilter> filter = registry.create(name, params);
+  PointCloud input = outdoor(0);
+  Rng rng(1);
+  if (with_normals) registry.create("SurfaceNormalDataPointsFilter", {{"knn", "10"}})->apply(input, rng);
+  Index kept = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    PointCloud cloud = input;
+    state.ResumeTiming();
+    filter->apply(cloud, rng);
+    kept = cloud.size();
+  }
+  state.counters["points_kept"] = static_cast<double>(kept);
+}
 }  // namespace
 
+// The suite's parameters (icp_data/*.yaml).
+BENCHMARK_CAPTURE(BM_SuiteFilter, SamplingSurfaceNormal_bins, "SamplingSurfaceNormalDataPointsFilter",
+                  {{"knn", "10"}, {"ratio", "0.666666"}, {"samplingMethod", "1"}, {"averageExistingDescriptors", "0"}},
+                  false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, SamplingSurfaceNormal_random, "SamplingSurfaceNormalDataPointsFilter",
+                  {{"knn", "10"}, {"ratio", "0.7"}, {"samplingMethod", "0"}}, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, MaxQuantileOnAxis, "MaxQuantileOnAxisDataPointsFilter", {{"ratio", "0.72"}}, false)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, MaxPointCount, "MaxPointCountDataPointsFilter", {{"maxCount", "500"}}, false)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, FixStepSampling, "FixStepSamplingDataPointsFilter",
+                  {{"startStep", "10"}, {"endStep", "10"}, {"stepMult", "1"}}, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, DistanceLimit, "DistanceLimitDataPointsFilter", {{"dist", "200"}, {"removeInside", "0"}},
+                  false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, Shadow, "ShadowDataPointsFilter", {{"eps", "0.00001"}}, true)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, SimpleSensorNoise, "SimpleSensorNoiseDataPointsFilter", {{"gain", "2"}}, false)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MadScaleRadix)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MadScaleNthElement)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PointToPlaneSolve)->Arg(57000)->Unit(benchmark::kMicrosecond);

@@ -134,27 +134,30 @@ void merge_column(const Eigen::MatrixXf& in, const std::vector<Item>& items, con
 // samplingMethod 1: one point per kept box, its mean, at the place of its lowest column; the other descriptors
 // averaged over the box (averageExistingDescriptors) or taken from that point (libpointmatcher takes whichever
 // point its partition put first).
-void sample_boxes(PointCloud& cloud, const std::vector<Item>& items, std::vector<Box>& boxes,
+void sample_boxes(PointCloud& cloud, const std::vector<Item>& items, const std::vector<Box>& boxes,
                   const SamplingSurfaceNormalOptions& o) {
-  boxes.erase(std::remove_if(boxes.begin(), boxes.end(), [](const Box& b) { return !b.fit; }), boxes.end());
-  std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.representative < b.representative; });
-  const Index m = static_cast<Index>(boxes.size());
+  std::vector<const Box*> kept;  // sorted by pointer: a box is too large to move around
+  for (const Box& box : boxes)
+    if (box.fit) kept.push_back(&box);
+  std::sort(kept.begin(), kept.end(), [](const Box* a, const Box* b) { return a->representative < b->representative; });
+  const Index m = static_cast<Index>(kept.size());
+  const auto box = [&kept](Index b) -> const Box& { return *kept[static_cast<size_t>(b)]; };
   PointCloud out;
   out.points.resize(3, m);
   NewDescriptors made(o, m);
   for (Index b = 0; b < m; ++b) {
-    out.points.col(b) = boxes[static_cast<size_t>(b)].mean;
-    made.write(b, boxes[static_cast<size_t>(b)]);
+    out.points.col(b) = box(b).mean;
+    made.write(b, box(b));
   }
   const bool avg = o.average_existing_descriptors;
   if (cloud.has_normals() && !o.keep_normals) {  // averaged as any descriptor: not re-normalised, as libpointmatcher
     Eigen::MatrixXf merged(3, m);
-    for (Index b = 0; b < m; ++b) merge_column(cloud.normals, items, boxes[static_cast<size_t>(b)], avg, merged, b);
+    for (Index b = 0; b < m; ++b) merge_column(cloud.normals, items, box(b), avg, merged, b);
     out.normals = merged;
   }
   for (const auto& [name, values] : cloud.descriptors) {
     Eigen::MatrixXf merged(values.rows(), m);
-    for (Index b = 0; b < m; ++b) merge_column(values, items, boxes[static_cast<size_t>(b)], avg, merged, b);
+    for (Index b = 0; b < m; ++b) merge_column(values, items, box(b), avg, merged, b);
     out.descriptors[name] = std::move(merged);
   }
   made.move_into(out);
