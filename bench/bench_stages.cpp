@@ -134,8 +134,8 @@ BENCHMARK_CAPTURE(BM_SuiteFilter, MaxPointCount, "MaxPointCountDataPointsFilter"
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SuiteFilter, FixStepSampling, "FixStepSamplingDataPointsFilter",
                   {{"startStep", "10"}, {"endStep", "10"}, {"stepMult", "1"}}, false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, DistanceLimit, "DistanceLimitDataPointsFilter", {{"dist", "200"}, {"removeInside", "0"}},
-                  false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, DistanceLimit, "DistanceLimitDataPointsFilter",
+                  {{"dist", "200"}, {"removeInside", "0"}}, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SuiteFilter, Shadow, "ShadowDataPointsFilter", {{"eps", "0.00001"}}, true)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SuiteFilter, SimpleSensorNoise, "SimpleSensorNoiseDataPointsFilter", {{"gain", "2"}}, false)

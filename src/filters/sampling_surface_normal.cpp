@@ -126,9 +126,9 @@ void merge_column(const Eigen::MatrixXf& in, const std::vector<Item>& items, con
     out.col(col) = in.col(box.representative);
     return;
   }
-  Eigen::VectorXf sum = Eigen::VectorXf::Zero(in.rows());
-  for (int j = box.first; j < box.last; ++j) sum += in.col(items[static_cast<size_t>(j)].id);
-  out.col(col) = sum / static_cast<float>(box.size());
+  out.col(col).setZero();
+  for (int j = box.first; j < box.last; ++j) out.col(col) += in.col(items[static_cast<size_t>(j)].id);
+  out.col(col) /= static_cast<float>(box.size());
 }
 
 // samplingMethod 1: one point per kept box, its mean, at the place of its lowest column; the other descriptors
