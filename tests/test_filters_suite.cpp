@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <vector>
 
@@ -162,6 +163,16 @@ TEST(SamplingSurfaceNormal, RandomMethodKeepsAboutRatioWithTheBoxNormals) {
   EXPECT_NEAR(static_cast<double>(a.size()) / 20000, 0.3, 0.015);  // binomial sd 0.0032
   EXPECT_EQ(a.points, b.points);                                   // same seed, same sample
   for (Index i = 0; i < a.size(); ++i) ASSERT_NEAR(std::abs(a.normals(2, i)), 1, 1e-5) << i;
+}
+
+TEST(SamplingSurfaceNormal, DropsNonFinitePoints) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  PointCloud c = cloud_of({{0, 0, 0}, {1, 0, 0}, {nan, 0, 0}, {0, 1, 0}, {1, 1, 0}});
+  SamplingSurfaceNormalOptions o = boxes_of(4, 0);
+  o.ratio = 1;
+  run(SamplingSurfaceNormalFilter(o), c);
+  EXPECT_EQ(ids_of(c), (std::vector<int>{0, 1, 3, 4}));
+  EXPECT_TRUE(c.normals.allFinite());
 }
 
 TEST(SamplingSurfaceNormal, ParametersAsLibpointmatcherDeclaresThem) {
