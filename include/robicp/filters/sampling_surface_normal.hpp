@@ -29,8 +29,11 @@ class SamplingSurfaceNormalFilter : public DataFilter {
   static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "SamplingSurfaceNormalDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
-  // The points with their ids (16 bytes), each point's box, the kept ids and the new descriptors (64 bytes).
-  std::uint64_t working_bytes(Index points) const override { return 96 * static_cast<std::uint64_t>(points); }
+  // The points with their ids (16 bytes), each point's box, the kept ids, the new descriptors (64 bytes), and the
+  // boxes (about 140 bytes, one per knn / 2 points at least).
+  std::uint64_t working_bytes(Index points) const override {
+    return (96 + 320 / static_cast<std::uint64_t>(o_.knn)) * static_cast<std::uint64_t>(points);
+  }
   const SamplingSurfaceNormalOptions& options() const { return o_; }
 
  private:
