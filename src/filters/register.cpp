@@ -1,9 +1,14 @@
 // register_data_filters: every stage-1 module, under libpointmatcher's name.
 #include "robicp/filters/crop.hpp"
 #include "robicp/filters/data_filter.hpp"
+#include "robicp/filters/elipsoids.hpp"
+#include "robicp/filters/gestalt.hpp"
 #include "robicp/filters/max_density.hpp"
 #include "robicp/filters/orientation.hpp"
 #include "robicp/filters/random_sampling.hpp"
+#include "robicp/filters/saliency.hpp"
+#include "robicp/filters/spectral_decomposition.hpp"
+#include "robicp/filters/sphericality.hpp"
 #include "robicp/filters/surface_normal.hpp"
 #include "robicp/filters/voxel_grid.hpp"
 
@@ -21,6 +26,11 @@ void register_data_filters(Registry<DataFilter>& registry) {
   registry.add(ObservationDirectionFilter::spec(), ObservationDirectionFilter::create);
   registry.add(OrientNormalsFilter::spec(), OrientNormalsFilter::create);
   registry.add(IdentityFilter::spec(), IdentityFilter::create);
+  registry.add(SphericalityFilter::spec(), SphericalityFilter::create);
+  registry.add(ElipsoidsFilter::spec(), ElipsoidsFilter::create);
+  registry.add(GestaltFilter::spec(), GestaltFilter::create);
+  registry.add(SaliencyFilter::spec(), SaliencyFilter::create);
+  registry.add(SpectralDecompositionFilter::spec(), SpectralDecompositionFilter::create);
 }
 
 }  // namespace robicp
