@@ -1,8 +1,10 @@
-// Speed of single stages: the point-to-plane solve, kNN queries and the all-kNN of SurfaceNormal.
+// Speed of single stages: the point-to-plane solve, kNN queries, the all-kNN of SurfaceNormal and the
+// geometric-descriptor data filters on an outdoor scan with libpointmatcher's default parameters.
 // Run: build/bench/bench_stages
 #include <benchmark/benchmark.h>
 
 #include "robicp/datasets/perturbation.hpp"
+#include "robicp/filters/data_filter.hpp"
 #include "robicp/filters/surface_normal.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/matching/kdtree.hpp"
@@ -93,8 +95,37 @@ void BM_MadScaleNthElement(benchmark::State& state) {
     benchmark::DoNotOptimize(*mid);
   }
 }
+// One data filter, by libpointmatcher's name with its default parameters, on outdoor scan 0 (a fresh copy each
+// iteration, copy excluded). Sphericality gets the eigenvalues of SurfaceNormal (knn 5) beforehand.
+void BM_GeometryFilter(benchmark::State& state, const char* name) {
+  Registry<DataFilter> registry("data filter");
+  register_data_filters(registry);
+  const auto filter = registry.create(name);
+  PointCloud input = outdoor(0);
+  if (std::string(name) == "SphericalityDataPointsFilter") {
+    Rng rng(1);
+    registry.create("SurfaceNormalDataPointsFilter", {{"keepEigenValues", "1"}})->apply(input, rng);
+  }
+  Index out = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    PointCloud c = input;
+    Rng rng(1);
+    state.ResumeTiming();
+    filter->apply(c, rng);
+    out = c.size();
+  }
+  state.counters["points_in"] = static_cast<double>(input.size());
+  state.counters["points_out"] = static_cast<double>(out);
+}
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_GeometryFilter, Sphericality, "SphericalityDataPointsFilter")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GeometryFilter, Elipsoids, "ElipsoidsDataPointsFilter")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GeometryFilter, Gestalt, "GestaltDataPointsFilter")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GeometryFilter, Saliency, "SaliencyDataPointsFilter")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GeometryFilter, SpectralDecomposition, "SpectralDecompositionDataPointsFilter")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MadScaleRadix)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MadScaleNthElement)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PointToPlaneSolve)->Arg(57000)->Unit(benchmark::kMicrosecond);
