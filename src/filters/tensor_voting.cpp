@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "robicp/matching/kdtree.hpp"
 
@@ -12,7 +13,10 @@ namespace {
 constexpr int kTreeLeaf = 32;
 
 // Guy & Medioni's radial decay as sparsetv writes it, zero from z = 3 on.
-float radial_decay(float z) { return z < 3 ? z * z * std::pow(z - 3, 4.f) / 16 : 0; }
+float radial_decay(float z) {
+  const float t = (z - 3) * (z - 3);
+  return z < 3 ? z * z * t * t / 16 : 0;
+}
 
 // Visits the neighbours j of point i that vote (valid, not i, at a distance in (0, 3 sigma)) as f(j, r, d):
 // r = x_i - x_j, d = |r|.
@@ -47,10 +51,11 @@ Neighbours neighbours_of(const Matrix3Xf& pts, int k) {
   const Index n = pts.cols();
   nb.k = static_cast<int>(std::max<Index>(0, std::min<Index>(k, n - 1)));
   if (nb.k == 0) return nb;
-  nb.ids.resize(static_cast<size_t>(nb.k * n));
-  std::vector<float> d2(nb.ids.size());
+  const size_t size = static_cast<size_t>(nb.k) * static_cast<size_t>(n);
+  nb.ids.reset(new int[size]);  // uninitialised: knn_all writes every entry
+  const std::unique_ptr<float[]> d2(new float[size]);
   const KdTree tree(pts, kTreeLeaf);
-  tree.knn_all(nb.k, nb.ids.data(), d2.data());
+  tree.knn_all(nb.k, nb.ids.get(), d2.get());
   return nb;
 }
 
@@ -74,11 +79,14 @@ Tensors closed_form_vote(const Matrix3Xf& pts, const Neighbours& nb, float sigma
   for (Index i = 0; i < pts.cols(); ++i) {
     Tensor acc = Tensor::Zero();
     for_voters(pts, nb, i, sigma, [&](int voter, const Eigen::Vector3f& r, float d) {
-      const Eigen::Vector3f u = r / d;
-      const Tensor uu = u * u.transpose();
-      const Tensor R = Tensor::Identity() - 2 * uu;
-      const Tensor Rp = Tensor::Identity() - 1.5f * uu;  // (I - uu / 2) R, as (u u^T)^2 = u u^T
-      acc.noalias() += std::exp(-d * d / sigma) * (R * tokens[static_cast<size_t>(voter)] * Rp);
+      // R K R' with R = I - 2 u u^T and R' = (I - u u^T / 2) R = I - 3/2 u u^T, expanded with Ku = K u:
+      // K - 3/2 Ku u^T - 2 u Ku^T + 3 (u^T K u) u u^T (K symmetric).
+      const Tensor& K = tokens[static_cast<size_t>(voter)];
+      const Eigen::Vector3f u = r / d, Ku = K * u;
+      const float c = std::exp(-d * d / sigma);
+      acc += c * K;
+      acc.noalias() += (c * (3 * u.dot(Ku) * u - 1.5f * Ku)) * u.transpose();
+      acc.noalias() -= (2 * c * u) * Ku.transpose();
     });
     out[static_cast<size_t>(i)] = acc;
   }

@@ -3,6 +3,7 @@
 // libpointmatcher's sparsetv counts it): ball votes (Guy & Medioni 1997), closed-form votes (Wu et al. 2016,
 // eq. 11) and the stick / plate / ball decomposition, shared by the Saliency and SpectralDecomposition filters.
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "robicp/cloud.hpp"
@@ -15,8 +16,8 @@ using Tensors = std::vector<Tensor, Eigen::aligned_allocator<Tensor>>;
 // k ids per point (-1 where fewer were found), from robicp's kd-tree; k is at most N - 1 as in sparsetv.
 struct Neighbours {
   int k = 0;
-  std::vector<int> ids;
-  const int* of(Index i) const { return ids.data() + i * k; }
+  std::unique_ptr<int[]> ids;
+  const int* of(Index i) const { return ids.get() + i * k; }
 };
 Neighbours neighbours_of(const Matrix3Xf& pts, int k);
 
