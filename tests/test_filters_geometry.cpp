@@ -36,7 +36,8 @@ PointCloud plane(int n, float side, const Eigen::Vector3f& normal, std::uint64_t
   PointCloud c;
   c.points.resize(3, n);
   for (int i = 0; i < n; ++i)
-    c.points.col(i) = Eigen::Vector3f(10, -4, 2) + side / 2 * (float(rng.uniform(-1, 1)) * u + float(rng.uniform(-1, 1)) * v);
+    c.points.col(i) =
+        Eigen::Vector3f(10, -4, 2) + side / 2 * (float(rng.uniform(-1, 1)) * u + float(rng.uniform(-1, 1)) * v);
   return c;
 }
 
@@ -256,7 +257,7 @@ TEST(Gestalt, HeightBinsAroundAKeypointInClosedForm) {
   PointCloud c = lattice();
   GestaltOptions o;
   o.ratio = 0.9999999;
-  o.radius = 4;  // rings 1 m wide, the box reaches the whole lattice from the origin
+  o.radius = 4;                               // rings 1 m wide, the box reaches the whole lattice from the origin
   o.voxel = Eigen::Vector3f::Constant(0.5f);  // one point per voxel: every point is a keypoint
   o.keep_means = o.keep_eigen_values = o.keep_eigen_vectors = o.keep_covariances = true;
   run(GestaltFilter(o), c);

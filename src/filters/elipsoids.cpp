@@ -75,7 +75,8 @@ struct Surfels {
     if (o.keep_weights) put("weights", weights);
     if (o.keep_means) put("means", means);
     if (o.keep_shapes) put("shapes", shapes);
-    if (o.keep_indices) put("pointIds", ids), put("pointX", xs), put("pointY", ys), put("pointZ", zs), put("numOfNN", nn);
+    if (o.keep_indices)
+      put("pointIds", ids), put("pointX", xs), put("pointY", ys), put("pointZ", zs), put("numOfNN", nn);
   }
 };
 
@@ -97,8 +98,8 @@ float largest_extent(const Matrix3Xf& pts, const int* box, int n) {
 }  // namespace
 
 bool ElipsoidsFilter::needs_eigen() const {
-  return o_.keep_normals || o_.keep_eigen_values || o_.keep_eigen_vectors || o_.keep_covariances ||
-         o_.keep_shapes || o_.min_planarity > 0;
+  return o_.keep_normals || o_.keep_eigen_values || o_.keep_eigen_vectors || o_.keep_covariances || o_.keep_shapes ||
+         o_.min_planarity > 0;
 }
 
 void ElipsoidsFilter::apply(PointCloud& cloud, Rng& rng) const {

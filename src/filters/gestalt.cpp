@@ -36,7 +36,9 @@ struct Grid {
     const Eigen::Array3d c = ((p - lo).cast<double>().array() / size.cast<double>().array()).floor();
     return c.max(0.0).min((dims.array() - 1).cast<double>()).cast<std::int64_t>().matrix();
   }
-  std::uint64_t key(const Cell& c) const { return static_cast<std::uint64_t>(c[0] + dims[0] * (c[1] + dims[1] * c[2])); }
+  std::uint64_t key(const Cell& c) const {
+    return static_cast<std::uint64_t>(c[0] + dims[0] * (c[1] + dims[1] * c[2]));
+  }
 
   // (key, point) of every finite point, sorted.
   std::vector<std::pair<std::uint64_t, int>> sorted(const Matrix3Xf& pts) const {
@@ -58,7 +60,8 @@ std::vector<int> keypoints(const Matrix3Xf& pts, const Eigen::Vector3f& voxel, d
   for (size_t a = 0, b = 0; a < cells.size(); a = b) {
     while (b < cells.size() && cells[b].first == cells[a].first) ++b;
     if (rng.uniform() >= ratio) continue;
-    out.push_back(cells[a + std::min(b - a - 1, static_cast<size_t>(rng.uniform() * static_cast<double>(b - a)))].second);
+    out.push_back(
+        cells[a + std::min(b - a - 1, static_cast<size_t>(rng.uniform() * static_cast<double>(b - a)))].second);
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -132,8 +135,15 @@ struct Outputs {
   Index n = 0;
 
   explicit Outputs(Index cap)
-      : normals(3, cap), means(3, cap), eig_values(3, cap), warped(3, cap), eig_vectors(9, cap),
-        covariance(9, cap), g_means(32, cap), g_vars(32, cap), shapes(2, cap) {}
+      : normals(3, cap),
+        means(3, cap),
+        eig_values(3, cap),
+        warped(3, cap),
+        eig_vectors(9, cap),
+        covariance(9, cap),
+        g_means(32, cap),
+        g_vars(32, cap),
+        shapes(2, cap) {}
 
   void store(const GestaltOptions& o, PointCloud& cloud) const {
     const auto put = [&](const char* name, const Eigen::MatrixXf& m) { cloud.set_descriptor(name, m.leftCols(n)); };
@@ -155,8 +165,8 @@ static bool describe(const GestaltOptions& o, const Matrix3Xf& pts, const Eigen:
                      const std::vector<int>& nbrs, std::vector<Eigen::Vector3f>& warped, Outputs& out) {
   if (nbrs.empty()) return false;
   Scatter s = scatter_of(pts, nbrs.data(), static_cast<int>(nbrs.size()));
-  const bool eigen = o.keep_normals || o.keep_eigen_values || o.keep_eigen_vectors || o.keep_covariances ||
-                     o.keep_gestalt_features;
+  const bool eigen =
+      o.keep_normals || o.keep_eigen_values || o.keep_eigen_vectors || o.keep_covariances || o.keep_gestalt_features;
   if (eigen && !decompose_scatter(s)) return false;
   const Index c = out.n;
   if (o.keep_gestalt_features) {

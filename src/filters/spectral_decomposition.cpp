@@ -54,7 +54,9 @@ Eigen::Matrix3Xf eigenvalues(const tv::Saliencies& s) {
 
 // Drops the points whose saliency of their own kind (the largest) is in the lowest 10 % of its range.
 void remove_outliers(PointCloud& cloud, const tv::Saliencies& s) {
-  const auto threshold = [](const Eigen::RowVectorXf& v) { return v.minCoeff() + 0.1f * (v.maxCoeff() - v.minCoeff()); };
+  const auto threshold = [](const Eigen::RowVectorXf& v) {
+    return v.minCoeff() + 0.1f * (v.maxCoeff() - v.minCoeff());
+  };
   const float th_ball = threshold(s.ball), th_plate = threshold(s.plate), th_stick = threshold(s.stick);
   keep_if(cloud, [&](Index i) {
     const float label = tv::label_of(s.ball[i], s.plate[i], s.stick[i]);
@@ -66,8 +68,8 @@ void remove_outliers(PointCloud& cloud, const tv::Saliencies& s) {
 
 double SpectralDecompositionFilter::expected_decay(int dim, double sigma, double r) {
   const double e = std::exp(-r * r / sigma), erf_term = std::sqrt(M_PI * sigma) * std::erf(r / std::sqrt(sigma));
-  if (dim == 1) return erf_term / (2 * r);                           // (1/r) int_0^r exp(-x^2/s) dx
-  if (dim == 2) return sigma * (1 - e) / (r * r);                    // (2/r^2) int_0^r x exp(-x^2/s) dx
+  if (dim == 1) return erf_term / (2 * r);                                    // (1/r) int_0^r exp(-x^2/s) dx
+  if (dim == 2) return sigma * (1 - e) / (r * r);                             // (2/r^2) int_0^r x exp(-x^2/s) dx
   if (dim == 3) return 3 * sigma * (erf_term - 2 * r * e) / (4 * r * r * r);  // (3/r^3) int_0^r x^2 exp(.) dx
   return 1;
 }

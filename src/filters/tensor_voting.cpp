@@ -98,7 +98,8 @@ Tensors sticks_and_plates(const Saliencies& s, int k) {
   const float kf = static_cast<float>(std::max(1, k));
   for (Index i = 0; i < s.size(); ++i) {
     const Tensor normal = s.e1.col(i) * s.e1.col(i).transpose();
-    out[static_cast<size_t>(i)] = (s.stick[i] / kf) * normal + (s.plate[i] / kf) * (normal + s.e2.col(i) * s.e2.col(i).transpose());
+    out[static_cast<size_t>(i)] =
+        (s.stick[i] / kf) * normal + (s.plate[i] / kf) * (normal + s.e2.col(i) * s.e2.col(i).transpose());
   }
   return out;
 }

@@ -17,15 +17,15 @@ struct ElipsoidsOptions {
   double max_time_window = std::numeric_limits<double>::infinity();  // clouds carry no times: spread is 0
   float min_planarity = 0;
   bool average_existing_descriptors = true;  // samplingMethod 1: the box's point gets its points' mean descriptors
-  bool keep_normals = true;         // -> normals
-  bool keep_densities = false;      // -> "densities" (1)
-  bool keep_eigen_values = false;   // -> "eigValues" (3, ascending)
-  bool keep_eigen_vectors = false;  // -> "eigVectors" (9)
-  bool keep_covariances = false;    // -> "covariance" (9, the unnormalised scatter)
-  bool keep_weights = false;        // -> "weights" (1): points in the box
-  bool keep_means = false;          // -> "means" (3)
-  bool keep_shapes = false;         // -> "shapes" (3): planarity, cylindricality, sphericality
-  bool keep_indices = false;        // -> "pointIds", "pointX", "pointY", "pointZ" (knn each), "numOfNN" (1)
+  bool keep_normals = true;                  // -> normals
+  bool keep_densities = false;               // -> "densities" (1)
+  bool keep_eigen_values = false;            // -> "eigValues" (3, ascending)
+  bool keep_eigen_vectors = false;           // -> "eigVectors" (9)
+  bool keep_covariances = false;             // -> "covariance" (9, the unnormalised scatter)
+  bool keep_weights = false;                 // -> "weights" (1): points in the box
+  bool keep_means = false;                   // -> "means" (3)
+  bool keep_shapes = false;                  // -> "shapes" (3): planarity, cylindricality, sphericality
+  bool keep_indices = false;                 // -> "pointIds", "pointX", "pointY", "pointZ" (knn each), "numOfNN" (1)
 };
 
 class ElipsoidsFilter : public DataFilter {

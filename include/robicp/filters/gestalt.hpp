@@ -13,9 +13,9 @@
 namespace robicp {
 
 struct GestaltOptions {
-  double ratio = 0.1;   // probability of keeping a voxel's keypoint
-  float radius = 5;     // half side of the neighbourhood box (m), 4 rings of radius / 4
-  int knn = 7;          // declared by libpointmatcher, unused by its Gestalt filter
+  double ratio = 0.1;                               // probability of keeping a voxel's keypoint
+  float radius = 5;                                 // half side of the neighbourhood box (m), 4 rings of radius / 4
+  int knn = 7;                                      // declared by libpointmatcher, unused by its Gestalt filter
   Eigen::Vector3f voxel = Eigen::Vector3f::Ones();  // voxel sides (m)
   float max_box_dim = std::numeric_limits<float>::infinity();        // declared, unused (as in libpointmatcher)
   double max_time_window = std::numeric_limits<double>::infinity();  // declared, unused (as in libpointmatcher)

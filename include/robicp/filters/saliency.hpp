@@ -8,8 +8,8 @@
 namespace robicp {
 
 struct SaliencyOptions {
-  int k = 50;           // neighbours, the point itself included
-  float sigma = 0.2f;   // scale of the votes (m)
+  int k = 50;          // neighbours, the point itself included
+  float sigma = 0.2f;  // scale of the votes (m)
   bool keep_normals = true, keep_labels = true, keep_tensors = true;
 };
 

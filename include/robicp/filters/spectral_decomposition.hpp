@@ -10,10 +10,10 @@
 namespace robicp {
 
 struct SpectralDecompositionOptions {
-  int k = 50;            // neighbours, the point itself included
-  float sigma = 0.2f;    // scale of the votes
-  float radius = 0.4f;   // scale of the uniform distribution the densities are compared with
-  int it_max = 10;       // most thinning rounds
+  int k = 50;           // neighbours, the point itself included
+  float sigma = 0.2f;   // scale of the votes
+  float radius = 0.4f;  // scale of the uniform distribution the densities are compared with
+  int it_max = 10;      // most thinning rounds
   bool keep_normals = true, keep_labels = true, keep_lambdas = true, keep_tensors = true;
 };
 
