@@ -1,5 +1,5 @@
 // Speed of single stages: the point-to-plane solve, kNN queries, the all-kNN of SurfaceNormal, and the data filters
-// of libpointmatcher's ICP suite with the suite's parameters.
+// of libpointmatcher's ICP chain (the suite's parameters, or libpointmatcher's defaults) on an outdoor scan.
 // Run: build/bench/bench_stages
 #include <benchmark/benchmark.h>
 
@@ -101,15 +101,15 @@ void BM_MadScaleNthElement(benchmark::State& state) {
 }
 
 // One data filter, built by the registry as a config names it, on outdoor scan 0 (a fresh copy per run, not timed);
-// `with_normals` gives the scan SurfaceNormal's normals (knn 10) first, as the suite's chains do.
-void BM_SuiteFilter(benchmark::State& state, const std::string& name, const std::map<std::string, std::string>& params,
-                    bool with_normals) {
+// `normals`, if not empty, are the parameters of a SurfaceNormal run first (not timed), as the suite's chains do.
+using ParamMap = std::map<std::string, std::string>;
+void BM_SuiteFilter(benchmark::State& state, const std::string& name, const ParamMap& params, const ParamMap& normals) {
   Registry<DataFilter> registry("data filter");
   register_data_filters(registry);
   const std::unique_ptr<DataFilter> filter = registry.create(name, params);
   PointCloud input = outdoor(0);
   Rng rng(1);
-  if (with_normals) registry.create("SurfaceNormalDataPointsFilter", {{"knn", "10"}})->apply(input, rng);
+  if (!normals.empty()) registry.create("SurfaceNormalDataPointsFilter", normals)->apply(input, rng);
   Index kept = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -127,19 +127,27 @@ BENCHMARK_CAPTURE(BM_SuiteFilter, SamplingSurfaceNormal_bins, "SamplingSurfaceNo
                   {{"knn", "10"}, {"ratio", "0.666666"}, {"samplingMethod", "1"}, {"averageExistingDescriptors", "0"}},
                   false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SuiteFilter, SamplingSurfaceNormal_random, "SamplingSurfaceNormalDataPointsFilter",
-                  {{"knn", "10"}, {"ratio", "0.7"}, {"samplingMethod", "0"}}, false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, MaxQuantileOnAxis, "MaxQuantileOnAxisDataPointsFilter", {{"ratio", "0.72"}}, false)
+                  {{"knn", "10"}, {"ratio", "0.7"}, {"samplingMethod", "0"}}, {})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, MaxQuantileOnAxis, "MaxQuantileOnAxisDataPointsFilter", {{"ratio", "0.72"}}, {})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, MaxPointCount, "MaxPointCountDataPointsFilter", {{"maxCount", "500"}}, false)
+BENCHMARK_CAPTURE(BM_SuiteFilter, MaxPointCount, "MaxPointCountDataPointsFilter", {{"maxCount", "500"}}, {})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SuiteFilter, FixStepSampling, "FixStepSamplingDataPointsFilter",
-                  {{"startStep", "10"}, {"endStep", "10"}, {"stepMult", "1"}}, false)->Unit(benchmark::kMicrosecond);
+                  {{"startStep", "10"}, {"endStep", "10"}, {"stepMult", "1"}}, {})->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SuiteFilter, DistanceLimit, "DistanceLimitDataPointsFilter",
-                  {{"dist", "200"}, {"removeInside", "0"}}, false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, Shadow, "ShadowDataPointsFilter", {{"eps", "0.00001"}}, true)
+                  {{"dist", "200"}, {"removeInside", "0"}}, {})->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, Shadow, "ShadowDataPointsFilter", {{"eps", "0.00001"}}, {{"knn", "10"}})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, SimpleSensorNoise, "SimpleSensorNoiseDataPointsFilter", {{"gain", "2"}}, false)
+BENCHMARK_CAPTURE(BM_SuiteFilter, SimpleSensorNoise, "SimpleSensorNoiseDataPointsFilter", {{"gain", "2"}}, {})
     ->Unit(benchmark::kMicrosecond);
+// libpointmatcher's defaults; Sphericality reads SurfaceNormal's eigenvalues.
+BENCHMARK_CAPTURE(BM_SuiteFilter, Sphericality, "SphericalityDataPointsFilter", {}, {{"keepEigenValues", "1"}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, Elipsoids, "ElipsoidsDataPointsFilter", {}, {})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, Gestalt, "GestaltDataPointsFilter", {}, {})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, Saliency, "SaliencyDataPointsFilter", {}, {})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SuiteFilter, SpectralDecomposition, "SpectralDecompositionDataPointsFilter", {}, {})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MadScaleRadix)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MadScaleNthElement)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PointToPlaneSolve)->Arg(57000)->Unit(benchmark::kMicrosecond);

@@ -2,15 +2,20 @@
 #include "robicp/filters/crop.hpp"
 #include "robicp/filters/data_filter.hpp"
 #include "robicp/filters/distance_limit.hpp"
+#include "robicp/filters/elipsoids.hpp"
 #include "robicp/filters/fix_step_sampling.hpp"
+#include "robicp/filters/gestalt.hpp"
 #include "robicp/filters/max_density.hpp"
 #include "robicp/filters/max_point_count.hpp"
 #include "robicp/filters/max_quantile_on_axis.hpp"
 #include "robicp/filters/orientation.hpp"
 #include "robicp/filters/random_sampling.hpp"
+#include "robicp/filters/saliency.hpp"
 #include "robicp/filters/sampling_surface_normal.hpp"
 #include "robicp/filters/shadow.hpp"
 #include "robicp/filters/simple_sensor_noise.hpp"
+#include "robicp/filters/spectral_decomposition.hpp"
+#include "robicp/filters/sphericality.hpp"
 #include "robicp/filters/surface_normal.hpp"
 #include "robicp/filters/voxel_grid.hpp"
 
@@ -35,6 +40,11 @@ void register_data_filters(Registry<DataFilter>& registry) {
   registry.add(DistanceLimitFilter::spec(), DistanceLimitFilter::create);
   registry.add(ShadowFilter::spec(), ShadowFilter::create);
   registry.add(SimpleSensorNoiseFilter::spec(), SimpleSensorNoiseFilter::create);
+  registry.add(SphericalityFilter::spec(), SphericalityFilter::create);
+  registry.add(ElipsoidsFilter::spec(), ElipsoidsFilter::create);
+  registry.add(GestaltFilter::spec(), GestaltFilter::create);
+  registry.add(SaliencyFilter::spec(), SaliencyFilter::create);
+  registry.add(SpectralDecompositionFilter::spec(), SpectralDecompositionFilter::create);
 }
 
 }  // namespace robicp
