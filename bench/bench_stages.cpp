@@ -125,7 +125,7 @@ void BM_SuiteFilter(benchmark::State& state, const std::string& name, const Para
 // The suite's parameters (icp_data/*.yaml).
 BENCHMARK_CAPTURE(BM_SuiteFilter, SamplingSurfaceNormal_bins, "SamplingSurfaceNormalDataPointsFilter",
                   {{"knn", "10"}, {"ratio", "0.666666"}, {"samplingMethod", "1"}, {"averageExistingDescriptors", "0"}},
-                  false)->Unit(benchmark::kMillisecond);
+                  {})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SuiteFilter, SamplingSurfaceNormal_random, "SamplingSurfaceNormalDataPointsFilter",
                   {{"knn", "10"}, {"ratio", "0.7"}, {"samplingMethod", "0"}}, {})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SuiteFilter, MaxQuantileOnAxis, "MaxQuantileOnAxisDataPointsFilter", {{"ratio", "0.72"}}, {})
