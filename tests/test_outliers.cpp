@@ -458,7 +458,7 @@ TEST(VarTrimmed, FindsSixtyPercentInliers) {
   Eigen::ArrayXf d(n);
   for (Eigen::Index i = 0; i < n; ++i)
     d[i] = static_cast<float>(i < inliers ? std::abs(0.02 * rng.normal()) : rng.uniform(0.5, 2.0));
-  const auto f = create("VarTrimmedDistOutlierFilter", {});  // minRatio 0.4, maxRatio 1, lambda 2.35
+  const auto f = create("VarTrimmedDistOutlierFilter", {{"minRatio", "0.4"}, {"maxRatio", "1"}});  // lambda 2.35
   OutlierState state;
   Eigen::ArrayXf w = Eigen::ArrayXf::Ones(n);
   f->apply(d, state, w);
@@ -619,8 +619,8 @@ TEST(Modules, RegistryListsEveryModuleWithDocumentedDefaults) {
   EXPECT_EQ(std::stod(defaults("MaxDistOutlierFilter").at("maxDist")), 1.0);
   EXPECT_EQ(std::stod(defaults("MedianDistOutlierFilter").at("factor")), 3.0);
   const auto var = defaults("VarTrimmedDistOutlierFilter");
-  EXPECT_EQ(std::stod(var.at("minRatio")), 0.4);
-  EXPECT_EQ(std::stod(var.at("maxRatio")), 1.0);
+  EXPECT_EQ(std::stod(var.at("minRatio")), 0.05);  // libpointmatcher's
+  EXPECT_EQ(std::stod(var.at("maxRatio")), 0.99);
   EXPECT_EQ(std::stod(var.at("lambda")), 2.35);
 }
 
@@ -648,7 +648,7 @@ TEST(Modules, BadParametersAreConfigErrorsNamingTheParameter) {
       {"TrimmedDistOutlierFilter", {{"ratio", "-0.5"}}, {"ratio"}},
       {"VarTrimmedDistOutlierFilter", {{"minRatio", "0"}}, {"minRatio"}},
       {"VarTrimmedDistOutlierFilter", {{"maxRatio", "1.5"}}, {"maxRatio"}},
-      {"VarTrimmedDistOutlierFilter", {{"lambda", "-1"}}, {"lambda"}},
+      {"VarTrimmedDistOutlierFilter", {{"lambda", "inf"}}, {"lambda"}},
       {"VarTrimmedDistOutlierFilter", {{"minRatio", "0.8"}, {"maxRatio", "0.5"}}, {"minRatio", "maxRatio"}},
       {"MaxDistOutlierFilter", {{"maxDist", "0"}}, {"maxDist"}},
       {"MedianDistOutlierFilter", {{"factor", "0"}}, {"factor"}},

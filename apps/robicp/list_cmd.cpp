@@ -34,8 +34,8 @@ void add_list_command(CLI::App& app) {
     }
     const Registries& r = registries();
     print_stage("Data filters (readingDataPointsFilters, referenceDataPointsFilters)", r.data_filters);
-    std::printf("Matcher (matcher):\n");
-    print_module(r.matcher);
+    std::printf("Matchers (matcher):\n");
+    for (const auto& m : r.matchers) print_module(m);
     std::printf("\n");
     print_stage("Outlier filters (outlierFilters; weights multiply)", r.outlier_filters);
     print_stage("Error minimizers (errorMinimizer)", r.error_minimizers);

@@ -5,29 +5,16 @@
 #include <memory>
 #include <sstream>
 
+#include "outliers/filter_checks.hpp"
 #include "robicp/outliers/trimming.hpp"
 
 namespace robicp {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Throws unless weights and errors have the same size; true if there is nothing to do.
-bool nothing_to_do(const char* module, const Eigen::ArrayXf& errors, const Eigen::ArrayXf& weights) {
-  if (weights.size() != errors.size())
-    throw Error(std::string(module) + ": " + std::to_string(weights.size()) + " weights for " +
-                std::to_string(errors.size()) + " errors");
-  return errors.size() == 0;
-}
-
-float to_float_threshold(double t) {
-  return t >= static_cast<double>(std::numeric_limits<float>::max()) ? std::numeric_limits<float>::infinity()
-                                                                      : static_cast<float>(t);
-}
-
-void require(bool ok, const std::string& module, const std::string& what) {
-  if (!ok) throw ConfigError(module + ": " + what);
-}
+using filter_checks::nothing_to_do;
+using filter_checks::require;
+using filter_checks::to_float_threshold;
 }  // namespace
 
 // ---- NullOutlierFilter ----
@@ -113,7 +100,7 @@ VarTrimmedDistOutlierFilter::VarTrimmedDistOutlierFilter(double min_ratio, doubl
   const char* m = "VarTrimmedDistOutlierFilter";
   require(min_ratio > 0 && min_ratio <= 1, m, "parameter 'minRatio' must be in (0, 1]");
   require(max_ratio > 0 && max_ratio <= 1, m, "parameter 'maxRatio' must be in (0, 1]");
-  require(lambda >= 0 && std::isfinite(lambda), m, "parameter 'lambda' must be a finite number >= 0");
+  require(std::isfinite(lambda), m, "parameter 'lambda' must be a finite number");
   if (min_ratio > max_ratio) {
     std::ostringstream s;
     s << m << ": parameter 'minRatio' (" << min_ratio << ") must be <= parameter 'maxRatio' (" << max_ratio << ")";
@@ -132,9 +119,9 @@ void VarTrimmedDistOutlierFilter::apply(const Eigen::ArrayXf& errors, OutlierSta
 ModuleSpec VarTrimmedDistOutlierFilter::spec() {
   return {"VarTrimmedDistOutlierFilter",
           "Trimmed at the overlap ratio in [minRatio, maxRatio] minimizing FRMSD = f^-lambda RMSD (Phillips 2007)",
-          {double_param("minRatio", 0.4, "smallest overlap ratio f tried", 0, 1, true, false),
-           double_param("maxRatio", 1.0, "largest overlap ratio f tried (>= minRatio)", 0, 1, true, false),
-           double_param("lambda", 2.35, "exponent of the 1/f^lambda penalty of FRMSD", 0, kInf, false, true)}};
+          {double_param("minRatio", 0.05, "smallest overlap ratio f tried", 0, 1, true, false),
+           double_param("maxRatio", 0.99, "largest overlap ratio f tried (>= minRatio)", 0, 1, true, false),
+           double_param("lambda", 2.35, "exponent of the 1/f^lambda penalty of FRMSD", -kInf, kInf, true, true)}};
 }
 
 std::unique_ptr<OutlierFilter> VarTrimmedDistOutlierFilter::create(const Params& p) {

@@ -14,14 +14,7 @@ Registries make_registries() {
   register_outlier_filters(r.outlier_filters);
   register_error_minimizers(r.error_minimizers);
   register_transformation_checkers(r.checkers);
-  r.matcher = ModuleSpec{"KDTreeMatcher",
-                         "k nearest reference points of each reading point (nanoflann kd-tree)",
-                         {int_param("knn", 1, "number of matches per reading point", 1, 64),
-                          double_param("epsilon", 0, "approximation (accepted for libpointmatcher configs; the search is exact)", 0),
-                          int_param("searchType", 1, "accepted for libpointmatcher configs; ignored", 0, 2),
-                          double_param("maxDist", std::numeric_limits<double>::infinity(),
-                                       "matches farther than this (m) are dropped", 0, std::numeric_limits<double>::infinity(), true),
-                          int_param("leafSize", 64, "kd-tree leaf size (points per leaf at most)", 1, 1000)}};
+  r.matchers = matcher_specs();
   return r;
 }
 
@@ -88,18 +81,17 @@ std::vector<std::shared_ptr<const Base>> create_list(const Registry<Base>& reg, 
 
 MatcherOptions make_matcher(const YAML::Node& n, const Ctx& ctx) {
   auto [name, raw] = module_entry(n, ctx);
-  const auto& spec = registries().matcher;
-  if (name != spec.name) ctx.fail(n, "unknown matcher '" + name + "'; valid: " + spec.name);
-  try {
-    const Params p = spec.validate(raw);
-    MatcherOptions m;
-    m.knn = static_cast<int>(p.get_int("knn"));
-    m.max_dist = static_cast<float>(p.get_double("maxDist"));
-    m.leaf_size = static_cast<int>(p.get_int("leafSize"));
-    return m;
-  } catch (const ConfigError& e) {
-    ctx.fail(n, e.what());
+  std::string valid;
+  for (const ModuleSpec& spec : registries().matchers) {
+    valid += (valid.empty() ? "" : ", ") + spec.name;
+    if (name != spec.name) continue;
+    try {
+      return matcher_options(name, spec.validate(raw));
+    } catch (const ConfigError& e) {
+      ctx.fail(n, e.what());
+    }
   }
+  ctx.fail(n, "unknown matcher '" + name + "'; valid: " + valid);
 }
 
 const char* const kTopLevel[] = {"readingDataPointsFilters", "referenceDataPointsFilters", "matcher", "outlierFilters",

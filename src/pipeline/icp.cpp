@@ -1,10 +1,14 @@
 // The ICP pipeline: the references, readings and starts it prepares, and the loop of Icp::align.
 #include "robicp/pipeline/icp.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "prepared_start.hpp"
 #include "registration.hpp"
 #include "robicp/error.hpp"
 #include "robicp/util/memory.hpp"
+#include "util/descriptors.hpp"
 
 namespace robicp {
 
@@ -27,6 +31,33 @@ void run_filters(const DataFilterChain& filters, PointCloud& cloud, std::uint64_
   Rng rng(seed);
   apply_filters(filters, cloud, rng);
 }
+
+// What the outlier filters read of the reading's pairs, over all of them (the loop gathers it in its order).
+MatchNeeds reading_needs(const Pipeline& p) {
+  MatchNeeds all;
+  for (const auto& f : p.outlier_filters) {
+    const MatchNeeds n = f->match_needs();
+    all.reading_normals |= n.reading_normals;
+    all.reference_normals |= n.reference_normals;
+    all.reading_descriptors.insert(all.reading_descriptors.end(), n.reading_descriptors.begin(),
+                                   n.reading_descriptors.end());
+    all.reference_descriptors.insert(all.reference_descriptors.end(), n.reference_descriptors.begin(),
+                                     n.reference_descriptors.end());
+  }
+  return all;
+}
+
+// Throws the require_normals / require_descriptor error of the first outlier filter that reads what `cloud`
+// (the reading if `reading`, else the reference) does not carry.
+void require_match_needs(const Pipeline& p, const PointCloud& cloud, bool reading) {
+  for (const auto& f : p.outlier_filters) {
+    const MatchNeeds n = f->match_needs();
+    const std::string user = f->name() + (reading ? " on the reading" : " on the reference");
+    if (reading ? n.reading_normals : n.reference_normals) require_normals(cloud, user);
+    for (const MatchNeeds::Descriptor& d : reading ? n.reading_descriptors : n.reference_descriptors)
+      require_descriptor(cloud, d.name, user, d.rows);
+  }
+}
 }  // namespace
 
 const char* to_string(Status s) {
@@ -41,11 +72,13 @@ const char* to_string(Status s) {
 Icp::Icp(Pipeline pipeline) : pipeline_(std::move(pipeline)) {
   if (!pipeline_.minimizer) throw ConfigError("pipeline has no error minimizer");
   if (pipeline_.matcher.knn < 1 || pipeline_.matcher.knn > kMaxKnn)
-    throw ConfigError("KDTreeMatcher: knn must be in [1, " + std::to_string(kMaxKnn) + "]");
+    throw ConfigError(std::string(matcher_name(pipeline_.matcher.kind)) + ": knn must be in [1, " +
+                      std::to_string(kMaxKnn) + "]");
   if (pipeline_.checkers.empty()) throw ConfigError("pipeline has no transformation checker: it would never stop");
   for (const auto& f : pipeline_.outlier_filters)
     needs_point_to_plane_ |= f->distance_type() == DistanceType::PointToPlane;
   for (const auto& c : pipeline_.checkers) needs_match_statistics_ |= c->uses_match_statistics();
+  match_needs_ = reading_needs(pipeline_);
 }
 
 std::shared_ptr<const Reference> Icp::prepare_reference(PointCloud cloud, std::uint64_t seed) const {
@@ -62,6 +95,7 @@ std::shared_ptr<const Reference> Icp::index_reference(PointCloud cloud) const {
   if ((pipeline_.minimizer->needs_reference_normals() || needs_point_to_plane_) && !cloud.has_normals())
     throw Error(pipeline_.minimizer->name() +
                 " needs reference normals: add SurfaceNormalDataPointsFilter to referenceDataPointsFilters");
+  require_match_needs(pipeline_, cloud, false);
   // The centred copy and the kd-tree (sorted copy, ids both ways, nodes).
   require_memory(64 * static_cast<std::uint64_t>(cloud.size()), "the kd-tree of a reference of " + std::to_string(cloud.size()) + " points", kSubsampleAdvice);
   auto ref = std::make_shared<Reference>();
@@ -98,8 +132,20 @@ Eigen::Isometry3d uncentred(const Eigen::Isometry3d& T, const Reference& ref) {
 void check_start(const PreparedStart& start, const PointCloud& reading, const Reference& ref,
                  const Eigen::Isometry3d& initial, const MatcherOptions& matcher) {
   if (start.reference != &ref || start.reading_points != reading.size() || start.initial != initial.matrix() ||
-      start.matcher.knn != matcher.knn || !(start.matcher.max_dist == matcher.max_dist))
+      start.matcher.kind != matcher.kind || start.matcher.knn != matcher.knn ||
+      !(start.matcher.max_dist == matcher.max_dist) || start.matcher.max_dist_field != matcher.max_dist_field)
     throw Error("align: the start was prepared for another reading, reference, start or matcher");
+}
+
+// KDTreeVarDistMatcher's squared own distance of each reading point, in loop order (libnabo squares it too).
+Eigen::ArrayXf own_max_dist2(const PointCloud& reading, const std::string& field, const std::vector<Index>& order) {
+  const Eigen::MatrixXf& own = require_descriptor(reading, field, "KDTreeVarDistMatcher (maxDistField)", 1);
+  Eigen::ArrayXf d2(static_cast<Index>(order.size()));
+  for (Index j = 0; j < d2.size(); ++j) {
+    const float d = own(0, order[static_cast<size_t>(j)]);
+    d2[j] = d * d;
+  }
+  return d2;
 }
 
 // Why the loop stopped, from the checkers' verdict (a degenerate minimization's message stays unless it failed).
@@ -119,23 +165,35 @@ std::shared_ptr<const PreparedStart> Icp::prepare_start(const PointCloud& readin
 std::shared_ptr<PreparedStart> Icp::make_start(const PointCloud& reading, const Reference& ref,
                                                const Eigen::Isometry3d& initial) const {
   const auto t0 = Clock::now();
-  const int k = pipeline_.matcher.knn;
+  const MatcherOptions& matcher = pipeline_.matcher;
+  const int k = matcher.knn;
   // Per reading point: centred and moved copies, tracked neighbours, k pairs with ids, errors and weights.
   require_memory((64 + 48 * static_cast<std::uint64_t>(k)) * static_cast<std::uint64_t>(reading.size()),
                  "registering a reading of " + std::to_string(reading.size()) + " points", kSubsampleAdvice);
-  auto s = std::make_shared<PreparedStart>(*ref.tree, k, pipeline_.matcher.max_dist);
+  // Points in spatial order: the kNN searches consecutive ones together (TrackedKnn).
+  std::vector<Index> order = spatial_order(reading.points);
+  Eigen::ArrayXf max_dist2;
+  float max_dist = matcher.max_dist;
+  if (matcher.kind == MatcherKind::KDTreeVarDist) {
+    max_dist2 = own_max_dist2(reading, matcher.max_dist_field, order);
+    // The search is bounded by the largest own distance, then each point keeps its matches within its own.
+    float largest2 = 0;
+    for (Index j = 0; j < max_dist2.size(); ++j) largest2 = std::max(largest2, max_dist2[j]);  // NaN: skipped
+    max_dist = std::sqrt(largest2);
+  }
+  auto s = std::make_shared<PreparedStart>(*ref.tree, k, max_dist);
   s->reference = &ref;
   s->reading_points = reading.size();
   s->initial = initial.matrix();
-  s->matcher = pipeline_.matcher;
-  // Points in spatial order: the kNN searches consecutive ones together (TrackedKnn).
-  const std::vector<Index> order = spatial_order(reading.points);
+  s->matcher = matcher;
   s->local.resize(3, reading.size());
   for (Index j = 0; j < reading.size(); ++j)
     s->local.col(j) = (reading.points.col(order[static_cast<size_t>(j)]).cast<double>() - ref.origin).cast<float>();
+  s->order = std::move(order);
+  s->max_dist2 = std::move(max_dist2);
   Matrix3Xf moved;
   move_points(centred(initial, ref), s->local, moved);
-  s->knn.update(moved);
+  if (matcher.kind != MatcherKind::Null) s->knn.update(moved);
   s->seconds = since(t0);
   return s;
 }
@@ -152,6 +210,14 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     r.message = "the reading is empty after its data filters";
     return r;
   }
+  if (pipeline_.matcher.kind == MatcherKind::Null) {
+    r.message = "NullMatcher matches no point: there is nothing to minimize";
+    return r;
+  }
+  if (match_needs_.any()) {
+    require_match_needs(pipeline_, reading, true);
+    require_match_needs(pipeline_, ref.cloud, false);
+  }
   const std::shared_ptr<PreparedStart> own = start ? nullptr : make_start(reading, ref, initial);
   if (own) {
     r.times.matching += own->seconds;
@@ -162,6 +228,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
   Eigen::Isometry3d T = centred(initial, ref);
   Registration reg(pipeline_, {needs_point_to_plane_, needs_match_statistics_}, ref, own ? *own : *start,
                    own ? std::move(own->knn) : start->knn, T, r);  // a shared start is copied, an own one taken
+  if (match_needs_.any()) reg.view_matches(reading, (own ? *own : *start).order, match_needs_);
   for (int it = 0;; ++it) {
     if (!reg.match(T, it)) break;    // stage 2: the pairs m of Eq. 3, kNN within maxDist
     if (!reg.weigh(it)) break;       // stage 3: w(e_m) of Table I, e = |Tp - q| / s (Eq. 2, Sec. III-C)

@@ -1,6 +1,7 @@
 #pragma once
 // What Icp::prepare_start keeps of a start (private to the pipeline, so the public header needs no TrackedKnn).
 #include <Eigen/Core>
+#include <vector>
 
 #include "matching/tracked_knn.hpp"
 #include "robicp/pipeline/icp.hpp"
@@ -13,6 +14,8 @@ struct PreparedStart {
   Eigen::Matrix4d initial;
   MatcherOptions matcher;
   Matrix3Xf local;      // the reading centred on the reference's origin, in spatial order (TrackedKnn)
+  std::vector<Index> order;  // loop order -> reading order: local.col(j) is reading point order[j]
+  Eigen::ArrayXf max_dist2;  // KDTreeVarDistMatcher: each point's squared own distance, loop order
   TrackedKnn knn;       // after its update at the start
   double seconds = 0;   // what preparing it took
   PreparedStart(const KdTree& tree, int k, float max_dist) : knn(tree, k, max_dist) {}

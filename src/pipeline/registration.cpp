@@ -49,7 +49,9 @@ int rank(CheckStatus s) { return s == CheckStatus::Failed ? 3 : s == CheckStatus
 Registration::Registration(const Pipeline& pipeline, Needs needs, const Reference& ref, const PreparedStart& start,
                            TrackedKnn knn, const Eigen::Isometry3d& T0, Result& r)
     : pipeline_(pipeline), needs_(needs), ref_(ref), local_(start.local),
-      normals_(ref.cloud.has_normals() ? &ref.cloud.normals : nullptr), knn_(std::move(knn)), r_(r) {
+      normals_(ref.cloud.has_normals() ? &ref.cloud.normals : nullptr),
+      max_dist2_(pipeline.matcher.kind == MatcherKind::KDTreeVarDist ? &start.max_dist2 : nullptr),
+      knn_(std::move(knn)), r_(r) {
   const size_t pairs = static_cast<size_t>(local_.cols()) * static_cast<size_t>(pipeline.matcher.knn);
   reading_ids_.reserve(pairs);
   reference_ids_.reserve(pairs);
@@ -59,21 +61,53 @@ Registration::Registration(const Pipeline& pipeline, Needs needs, const Referenc
   for (CheckerState& st : checker_states_) st.initial = T0;
 }
 
+void Registration::view_matches(const PointCloud& reading, const std::vector<Index>& order, const MatchNeeds& needs) {
+  const Index n = static_cast<Index>(order.size());
+  if (needs.reading_normals) {
+    local_normals_.resize(3, n);
+    for (Index j = 0; j < n; ++j) local_normals_.col(j) = reading.normals.col(order[static_cast<size_t>(j)]);
+  }
+  for (const MatchNeeds::Descriptor& d : needs.reading_descriptors) {
+    const Eigen::MatrixXf& all = reading.descriptor(d.name);
+    Eigen::MatrixXf& mine = reading_descriptors_[d.name];
+    mine.resize(all.rows(), n);
+    for (Index j = 0; j < n; ++j) mine.col(j) = all.col(order[static_cast<size_t>(j)]);
+  }
+  view_.reading_ids = &reading_ids_;
+  view_.reference_ids = &reference_ids_;
+  view_.reading_normals = needs.reading_normals ? &moved_normals_ : nullptr;
+  view_.reference_normals = normals_;
+  view_.reading_descriptors = &reading_descriptors_;
+  view_.reference_descriptors = &ref_.cloud.descriptors;
+  for (OutlierState& st : outlier_states_) st.matches = &view_;
+}
+
 // Stage 2 (Table II, data association): the reading moved by T, its kNN (the start's on the first iteration).
 bool Registration::match(const Eigen::Isometry3d& T, int iteration) {
   const auto t0 = Clock::now();
   move_points(T, local_, moved_);
+  if (local_normals_.cols() > 0) moved_normals_.noalias() = T.linear().cast<float>() * local_normals_;
   if (iteration > 0) {
     knn_.update(moved_);
     r_.knn_searches += knn_.searched();
   }
   collect_pairs();
   r_.times.matching += since(t0);
-  return !reading_ids_.empty() || fail(r_, "no reading point has a reference neighbour within maxDist");
+  if (!reading_ids_.empty()) return true;
+  return fail(r_, max_dist2_ ? "no reading point has a reference neighbour within its own distance (maxDistField)"
+                             : "no reading point has a reference neighbour within maxDist");
 }
 
-// The pairs m of Eq. 3: every moved reading point with each of its k neighbours found within maxDist.
+// The pairs m of Eq. 3: every moved reading point with each of its k neighbours found within maxDist (and, for
+// KDTreeVarDistMatcher, within the point's own distance: the k nearest within it, as a search bounded by it).
 void Registration::collect_pairs() {
+  if (!max_dist2_) return collect_pairs_where([](Index, int) { return true; });
+  const Eigen::ArrayXf& r2 = *max_dist2_;
+  collect_pairs_where([&](Index i, int j) { return knn_.dists2(i)[j] <= r2[i]; });
+}
+
+template <class Keep>
+void Registration::collect_pairs_where(Keep keep) {
   const size_t most = static_cast<size_t>(moved_.cols()) * static_cast<size_t>(knn_.k());
   reading_ids_.resize(most);
   reference_ids_.resize(most);
@@ -83,7 +117,7 @@ void Registration::collect_pairs() {
     for (int j = 0; j < knn_.k(); ++j) {  // written always, kept if valid: no branch to mispredict
       reading_ids_[m] = static_cast<int>(i);
       reference_ids_[m] = ids[j];
-      m += ids[j] >= 0;
+      m += ids[j] >= 0 && keep(i, j);
     }
   }
   reading_ids_.resize(m);

@@ -1,6 +1,7 @@
 #pragma once
 // One registration in progress: the stages Icp::align runs each iteration (paper Fig. 1, Eq. 3).
 #include <chrono>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,11 @@ class Registration {
   };
   Registration(const Pipeline& pipeline, Needs needs, const Reference& ref, const PreparedStart& start,
                TrackedKnn knn, const Eigen::Isometry3d& T0, Result& r);
+  Registration(const Registration&) = delete;  // the filters' MatchView points into it
+  Registration& operator=(const Registration&) = delete;
+  // Gives the outlier filters the matched pairs (OutlierState::matches) from the next iteration on, with the
+  // reading's normals and descriptors `needs` names in loop order (start.order). Once, before the loop.
+  void view_matches(const PointCloud& reading, const std::vector<Index>& order, const MatchNeeds& needs);
 
   bool match(const Eigen::Isometry3d& T, int iteration);
   bool weigh(int iteration);
@@ -38,6 +44,8 @@ class Registration {
 
  private:
   void collect_pairs();
+  template <class Keep>
+  void collect_pairs_where(Keep keep);
   void compute_errors();
   void share_match_statistics();
 
@@ -46,12 +54,16 @@ class Registration {
   const Reference& ref_;
   const Matrix3Xf& local_;          // the start's reading, in spatial order
   const Matrix3Xf* const normals_;  // the reference's, if any
+  const Eigen::ArrayXf* const max_dist2_;  // KDTreeVarDistMatcher's squared distance per point, else null
   TrackedKnn knn_;
   Result& r_;
   Matrix3Xf moved_;                 // the reading with the current estimate applied
   std::vector<int> reading_ids_, reference_ids_;  // valid pairs
   Eigen::ArrayXf p2p_, p2plane_, weights_;         // per valid pair
   std::vector<OutlierState> outlier_states_;
+  Matrix3Xf local_normals_, moved_normals_;                     // the reading's, loop order, if a filter reads them
+  std::map<std::string, Eigen::MatrixXf> reading_descriptors_;  // loop order, those the filters read
+  MatchView view_;
   std::vector<CheckerState> checker_states_;
 };
 

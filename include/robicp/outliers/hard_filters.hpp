@@ -6,10 +6,12 @@
 //   MedianDistOutlierFilter      factor > 0 [3]            keep d^2 <= factor median(d^2) (libpointmatcher's code)
 //   TrimmedDistOutlierFilter     ratio in (0, 1] [0.85]    keep the ceil(ratio n) smallest (Table I, Trimmed);
 //                                                          ratio 0.5 is the paper's "Median filter"
-//   VarTrimmedDistOutlierFilter  minRatio, maxRatio in (0, 1] [0.4, 1], minRatio <= maxRatio; lambda >= 0 [2.35]
+//   VarTrimmedDistOutlierFilter  minRatio, maxRatio in (0, 1] [0.05, 0.99], minRatio <= maxRatio; lambda [2.35]
 //                                                          Trimmed at the f minimizing FRMSD (Phillips 2007)
-// All weigh point-to-point distances, like libpointmatcher's. libpointmatcher's VarTrimmed defaults are
-// minRatio 0.05, maxRatio 0.99; robicp's are the paper's bounds (the dataset's overlap range, 40 %-100 %).
+//   MinDistOutlierFilter (min_dist.hpp)                    keep d >= minDist
+// All weigh point-to-point distances, like libpointmatcher's. The paper's Var. Trim. sets minRatio 0.4 and
+// maxRatio 1 (the dataset's overlap range, presets.hpp). Lower bounds are > 0 where libpointmatcher's are
+// >= 1e-7, and minRatio = maxRatio (a fixed trim) is accepted where libpointmatcher refuses it.
 #include <memory>
 
 #include "robicp/outliers/outlier_filter.hpp"

@@ -11,7 +11,7 @@ struct Registries {
   Registry<OutlierFilter> outlier_filters{"outlier filter"};
   Registry<ErrorMinimizer> error_minimizers{"error minimizer"};
   Registry<TransformationChecker> checkers{"transformation checker"};
-  ModuleSpec matcher;  // KDTreeMatcher
+  std::vector<ModuleSpec> matchers;  // KDTreeMatcher, KDTreeVarDistMatcher, NullMatcher
 };
 // Every module robicp knows, with parameters and documentation.
 const Registries& registries();

@@ -10,17 +10,11 @@
 #include "robicp/cloud.hpp"
 #include "robicp/filters/data_filter.hpp"
 #include "robicp/matching/kdtree.hpp"
+#include "robicp/matching/matcher.hpp"
 #include "robicp/minimizers/error_minimizer.hpp"
 #include "robicp/outliers/outlier_filter.hpp"
 
 namespace robicp {
-
-// Stage 2 settings (libpointmatcher's KDTreeMatcher).
-struct MatcherOptions {
-  int knn = 1;                                          // matches per reading point (the paper: 3)
-  float max_dist = std::numeric_limits<float>::infinity();  // matches farther than this are dropped
-  int leaf_size = 64;                                   // kd-tree leaf size (64: fastest end to end, bench_register)
-};
 
 struct Pipeline {
   std::vector<std::shared_ptr<const DataFilter>> reading_filters;
@@ -103,6 +97,7 @@ class Icp {
   Pipeline pipeline_;
   bool needs_point_to_plane_ = false;
   bool needs_match_statistics_ = false;  // a checker reads the matches' fraction and RMS distance
+  MatchNeeds match_needs_;               // what the outlier filters read of the pairs, over all of them
 };
 
 }  // namespace robicp
