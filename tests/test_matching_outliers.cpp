@@ -233,6 +233,42 @@ TEST(KDTreeVarDistMatcher, DropsExactlyTheMatchesBeyondEachPointsOwnDistance) {
   EXPECT_EQ(seen, expected);
 }
 
+namespace {
+// Keeps the reading normals the first iteration's pairs see.
+class NormalRecorder : public OutlierFilter {
+ public:
+  explicit NormalRecorder(std::vector<Eigen::Vector3f>* out) : out_(out) {}
+  std::string name() const override { return "NormalRecorder"; }
+  MatchNeeds match_needs() const override {
+    MatchNeeds n;
+    n.reading_normals = true;
+    return n;
+  }
+  void apply(const Eigen::ArrayXf& errors, OutlierState& state, Eigen::ArrayXf&) const override {
+    if (state.iteration != 0) return;
+    for (Index m = 0; m < errors.size(); ++m)
+      out_->push_back(state.matches->reading_normals->col((*state.matches->reading_ids)[static_cast<size_t>(m)]));
+  }
+
+ private:
+  std::vector<Eigen::Vector3f>* out_;
+};
+}  // namespace
+
+TEST(MatchView, ReadingNormalsAreRotatedByTheCurrentEstimate) {
+  PointCloud reading = random_cloud(200, 7, 1.0);
+  reading.normals = Matrix3Xf::Zero(3, reading.size());
+  reading.normals.row(0).setOnes();  // every normal +x
+  Pipeline p = parse_pipeline("matcher: {KDTreeMatcher: {knn: 2}}\n" + std::string(kOnePass));
+  std::vector<Eigen::Vector3f> seen;
+  p.outlier_filters.push_back(std::make_shared<NormalRecorder>(&seen));
+  const Eigen::Isometry3d quarter_turn(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  const Icp icp(p);
+  icp(reading, random_cloud(500, 8, 1.0), quarter_turn);
+  ASSERT_EQ(seen.size(), 400u);
+  for (const Eigen::Vector3f& n : seen) EXPECT_LT((n - Eigen::Vector3f::UnitY()).norm(), 1e-6f) << n.transpose();
+}
+
 TEST(KDTreeVarDistMatcher, MissingDescriptorIsAnErrorNamingIt) {
   const Icp icp(parse_pipeline("matcher: {KDTreeVarDistMatcher: {maxDistField: radius}}\n" + std::string(kOnePass)));
   const PointCloud cloud = random_cloud(100, 4, 1.0);
@@ -283,6 +319,13 @@ transformationCheckers:
   - DifferentialTransformationChecker: {minDiffRotErr: 0.00001, minDiffTransErr: 0.00001, smoothLength: 2}
   - CounterTransformationChecker: {maxIterationCount: 100}
 )";
+
+// kPointToPlane with another outlier filter.
+Pipeline with_filter(const std::string& filter) {
+  std::string config = kPointToPlane;
+  const std::string mine = "SurfaceNormalOutlierFilter: {maxAngle: 0.5}";
+  return parse_pipeline(config.replace(config.find(mine), mine.size(), filter));
+}
 }  // namespace
 
 // The reading sees the room and, 12 cm above its floor, a sheet facing down (the underside of a thin slab the
@@ -311,10 +354,7 @@ TEST(SurfaceNormalOutlierFilter, RegistrationRecoversAKnownTransformDespiteAnOpp
   EXPECT_LT(translation_error(truth, r.transform), 0.005);
   EXPECT_LT(rotation_error(truth, r.transform), 0.1 * M_PI / 180);
 
-  std::string without = kPointToPlane;
-  const std::string filter = "SurfaceNormalOutlierFilter: {maxAngle: 0.5}";
-  without.replace(without.find(filter), filter.size(), "NullOutlierFilter");
-  const Result l2 = Icp(parse_pipeline(without))(reading, reference);
+  const Result l2 = Icp(with_filter("NullOutlierFilter"))(reading, reference);
   EXPECT_GT(translation_error(truth, l2.transform), 0.02);
 }
 
@@ -341,4 +381,35 @@ TEST(GenericDescriptorOutlierFilter, ReferenceWithoutTheDescriptorIsRefusedWhenI
     EXPECT_NE(std::string(e.what()).find("'densities'"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("keepDensities"), std::string::npos) << e.what();  // who makes it
   }
+}
+
+// The reading's clutter (30 % of its points) is marked by its descriptor: the hard threshold drops its matches
+// and the transform comes out right (L2 on the same matches is biased).
+TEST(GenericDescriptorOutlierFilter, RegistrationWithTheReadingsDescriptorIgnoresMarkedClutter) {
+  const PointCloud reference = make_room(20000, 41);
+  const PointCloud room = make_room(7000, 42);
+  Rng rng(43);
+  const int clutter = 3000;
+  PointCloud reading;
+  reading.points.resize(3, room.size() + clutter);
+  reading.points.leftCols(room.size()) = room.points;
+  Eigen::MatrixXf trust = Eigen::MatrixXf::Ones(1, reading.size());
+  for (int i = 0; i < clutter; ++i) {
+    reading.points.col(room.size() + i) =
+        Eigen::Vector3f(static_cast<float>(rng.uniform(1.0, 3.5)), static_cast<float>(rng.uniform(-2.5, 0)),
+                        static_cast<float>(rng.uniform(0.3, 2.5)));
+    trust(0, room.size() + i) = 0.01f;
+  }
+  reading.set_descriptor("trust", trust);
+  const Eigen::Isometry3d truth = random_transform(44, 0.2, 5.0);
+  reading.transform(truth.inverse());
+
+  const Result r =
+      Icp(with_filter("GenericDescriptorOutlierFilter: {source: reading, descName: trust, threshold: 0.5}"))(reading,
+                                                                                                             reference);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_LT(translation_error(truth, r.transform), 0.005);
+  EXPECT_LT(rotation_error(truth, r.transform), 0.1 * M_PI / 180);
+  const Result l2 = Icp(with_filter("NullOutlierFilter"))(reading, reference);
+  EXPECT_GT(translation_error(truth, l2.transform), 0.02);
 }
