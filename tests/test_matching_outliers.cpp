@@ -328,34 +328,44 @@ Pipeline with_filter(const std::string& filter) {
 }
 }  // namespace
 
-// The reading sees the room and, 12 cm above its floor, a sheet facing down (the underside of a thin slab the
-// reference does not have). Its points match the floor, whose normal faces up: the filter drops them and the
-// transform comes out right; without it they pull the estimate up.
-TEST(SurfaceNormalOutlierFilter, RegistrationRecoversAKnownTransformDespiteAnOppositeSheet) {
-  const PointCloud reference = make_room(20000, 21);
-  const PointCloud room = make_room(8000, 22);
-  Rng rng(23);
-  const int sheet = 3000;
-  PointCloud reading;
-  reading.points.resize(3, room.size() + sheet);
-  reading.normals.resize(3, room.size() + sheet);
-  reading.points.leftCols(room.size()) = room.points;
-  reading.normals.leftCols(room.size()) = room.normals;
-  for (int i = 0; i < sheet; ++i) {
-    reading.points.col(room.size() + i) =
-        Eigen::Vector3f(static_cast<float>(rng.uniform(-3.5, 0.5)), static_cast<float>(rng.uniform(-2.5, 2.5)), 0.12f);
-    reading.normals.col(room.size() + i) = Eigen::Vector3f(0, 0, -1);
+namespace {
+// A room of `n` points with `extra` more, uniform in the box [lo, hi], whose normal is `normal`.
+PointCloud room_and_box(int n, int extra, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                        const Eigen::Vector3f& normal, std::uint64_t seed) {
+  const PointCloud room = make_room(n, seed);
+  Rng rng(seed + 1);
+  PointCloud c;
+  c.points.resize(3, n + extra);
+  c.normals.resize(3, n + extra);
+  c.points.leftCols(n) = room.points;
+  c.normals.leftCols(n) = room.normals;
+  for (int i = n; i < n + extra; ++i) {
+    for (int r = 0; r < 3; ++r) c.points(r, i) = static_cast<float>(rng.uniform(lo[r], hi[r]));
+    c.normals.col(i) = normal;
   }
-  const Eigen::Isometry3d truth = random_transform(24, 0.2, 5.0);
-  reading.transform(truth.inverse());
+  return c;
+}
 
-  const Result r = Icp(parse_pipeline(kPointToPlane))(reading, reference);
+// `filter` registers `reading` (the room seen from `truth`, and points the reference has not) within 5 mm and
+// 0.1 degree, where L2 on the same matches is off by more than 2 cm.
+void expect_recovered(const std::string& filter, PointCloud reading, std::uint64_t seed) {
+  const PointCloud reference = make_room(20000, seed);
+  const Eigen::Isometry3d truth = random_transform(seed, 0.2, 5.0);
+  reading.transform(truth.inverse());
+  const Result r = Icp(with_filter(filter))(reading, reference);
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_LT(translation_error(truth, r.transform), 0.005);
   EXPECT_LT(rotation_error(truth, r.transform), 0.1 * M_PI / 180);
-
   const Result l2 = Icp(with_filter("NullOutlierFilter"))(reading, reference);
   EXPECT_GT(translation_error(truth, l2.transform), 0.02);
+}
+}  // namespace
+
+// The reading sees the room and, 12 cm above its floor, a sheet facing down (the underside of a thin slab the
+// reference does not have). Its points match the floor, whose normal faces up: the filter drops them.
+TEST(SurfaceNormalOutlierFilter, RegistrationRecoversAKnownTransformDespiteAnOppositeSheet) {
+  const PointCloud reading = room_and_box(8000, 3000, {-3.5, -2.5, 0.12}, {0.5, 2.5, 0.12}, {0, 0, -1}, 22);
+  expect_recovered("SurfaceNormalOutlierFilter: {maxAngle: 0.5}", reading, 21);
 }
 
 TEST(SurfaceNormalOutlierFilter, ReadingWithoutNormalsIsRefusedBeforeTheLoop) {
@@ -383,33 +393,11 @@ TEST(GenericDescriptorOutlierFilter, ReferenceWithoutTheDescriptorIsRefusedWhenI
   }
 }
 
-// The reading's clutter (30 % of its points) is marked by its descriptor: the hard threshold drops its matches
-// and the transform comes out right (L2 on the same matches is biased).
+// The reading's clutter (30 % of its points) is marked by its descriptor: the hard threshold drops its matches.
 TEST(GenericDescriptorOutlierFilter, RegistrationWithTheReadingsDescriptorIgnoresMarkedClutter) {
-  const PointCloud reference = make_room(20000, 41);
-  const PointCloud room = make_room(7000, 42);
-  Rng rng(43);
-  const int clutter = 3000;
-  PointCloud reading;
-  reading.points.resize(3, room.size() + clutter);
-  reading.points.leftCols(room.size()) = room.points;
+  PointCloud reading = room_and_box(7000, 3000, {1.0, -2.5, 0.3}, {3.5, 0, 2.5}, {1, 0, 0}, 42);
   Eigen::MatrixXf trust = Eigen::MatrixXf::Ones(1, reading.size());
-  for (int i = 0; i < clutter; ++i) {
-    reading.points.col(room.size() + i) =
-        Eigen::Vector3f(static_cast<float>(rng.uniform(1.0, 3.5)), static_cast<float>(rng.uniform(-2.5, 0)),
-                        static_cast<float>(rng.uniform(0.3, 2.5)));
-    trust(0, room.size() + i) = 0.01f;
-  }
+  trust.rightCols(3000).setConstant(0.01f);
   reading.set_descriptor("trust", trust);
-  const Eigen::Isometry3d truth = random_transform(44, 0.2, 5.0);
-  reading.transform(truth.inverse());
-
-  const Result r =
-      Icp(with_filter("GenericDescriptorOutlierFilter: {source: reading, descName: trust, threshold: 0.5}"))(reading,
-                                                                                                             reference);
-  ASSERT_TRUE(r.ok()) << r.message;
-  EXPECT_LT(translation_error(truth, r.transform), 0.005);
-  EXPECT_LT(rotation_error(truth, r.transform), 0.1 * M_PI / 180);
-  const Result l2 = Icp(with_filter("NullOutlierFilter"))(reading, reference);
-  EXPECT_GT(translation_error(truth, l2.transform), 0.02);
+  expect_recovered("GenericDescriptorOutlierFilter: {source: reading, descName: trust, threshold: 0.5}", reading, 41);
 }
