@@ -32,8 +32,8 @@ void run_filters(const DataFilterChain& filters, PointCloud& cloud, std::uint64_
   apply_filters(filters, cloud, rng);
 }
 
-// What the outlier filters read of the reading's pairs, over all of them (the loop gathers it in its order).
-MatchNeeds reading_needs(const Pipeline& p) {
+// What the outlier filters read of the pairs, over all of them (the loop gathers the reading's in its order).
+MatchNeeds all_match_needs(const Pipeline& p) {
   MatchNeeds all;
   for (const auto& f : p.outlier_filters) {
     const MatchNeeds n = f->match_needs();
@@ -78,7 +78,7 @@ Icp::Icp(Pipeline pipeline) : pipeline_(std::move(pipeline)) {
   for (const auto& f : pipeline_.outlier_filters)
     needs_point_to_plane_ |= f->distance_type() == DistanceType::PointToPlane;
   for (const auto& c : pipeline_.checkers) needs_match_statistics_ |= c->uses_match_statistics();
-  match_needs_ = reading_needs(pipeline_);
+  match_needs_ = all_match_needs(pipeline_);
 }
 
 std::shared_ptr<const Reference> Icp::prepare_reference(PointCloud cloud, std::uint64_t seed) const {
