@@ -159,6 +159,7 @@ void stop(const Verdict& v, Result& r) {
 
 std::shared_ptr<const PreparedStart> Icp::prepare_start(const PointCloud& reading, const Reference& ref,
                                                         const Eigen::Isometry3d& initial) const {
+  if (match_needs_.any()) require_match_needs(pipeline_, reading, true);  // before the loop, as align does
   return make_start(reading, ref, initial);
 }
 
