@@ -1,5 +1,6 @@
 #pragma once
 // Helper of the subsampling filters: keep the points passing a test, with their normals and descriptors.
+#include <algorithm>
 #include <vector>
 
 #include "robicp/cloud.hpp"
@@ -14,6 +15,12 @@ void keep_if(PointCloud& cloud, Pred keep) {
   for (Index i = 0; i < cloud.size(); ++i)
     if (keep(i)) ids.push_back(i);
   if (static_cast<Index>(ids.size()) != cloud.size()) cloud.select(ids);
+}
+
+// Keeps the points listed in `ids` (distinct, in any order) in the cloud's order.
+inline void keep_ids(PointCloud& cloud, std::vector<Index> ids) {
+  std::sort(ids.begin(), ids.end());
+  cloud.select(ids);
 }
 
 }  // namespace robicp

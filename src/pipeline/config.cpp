@@ -46,6 +46,18 @@ std::string name_of(const YAML::Node& n, const Ctx& ctx, const std::string& what
   return n.Scalar();
 }
 
+// A parameter's value: a scalar, or a list of scalars as libpointmatcher passes it on, "[a, b, c]".
+std::string param_value(const YAML::Node& v, const Ctx& ctx, const std::string& key) {
+  if (v.IsScalar()) return v.Scalar();
+  if (!v.IsSequence()) ctx.fail(v, "parameter '" + key + "' must be a scalar or a list of scalars");
+  std::string list = "[";
+  for (const auto& item : v) {
+    if (!item.IsScalar()) ctx.fail(item, "parameter '" + key + "' must be a scalar or a list of scalars");
+    list += (list.size() > 1 ? ", " : "") + item.Scalar();
+  }
+  return list + "]";
+}
+
 // A module entry is "Name" or {Name: {param: value, ...}}.
 std::pair<std::string, std::map<std::string, std::string>> module_entry(const YAML::Node& n, const Ctx& ctx) {
   if (n.IsScalar()) return {n.Scalar(), {}};
@@ -58,8 +70,7 @@ std::pair<std::string, std::map<std::string, std::string>> module_entry(const YA
   if (p.IsMap()) {
     for (const auto& kv : p) {
       const std::string key = name_of(kv.first, ctx, "a parameter name of '" + name + "'");
-      if (!kv.second.IsScalar()) ctx.fail(kv.second, "parameter '" + key + "' must be a scalar");
-      params[key] = kv.second.Scalar();
+      params[key] = param_value(kv.second, ctx, key);
     }
   } else if (!p.IsNull()) {
     ctx.fail(p, "parameters of '" + name + "' must be a map");

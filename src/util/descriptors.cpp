@@ -21,7 +21,7 @@ const std::map<std::string, std::string>& producers() {
       {"meanDists", "SurfaceNormalDataPointsFilter (keepMeanDist: 1)"},
       {"observationDirections", "ObservationDirectionDataPointsFilter"},
       {"simpleSensorNoise", "SimpleSensorNoiseDataPointsFilter"},
-      {"incidenceAngles", "IncidenceAngleDataPointsFilter"},
+      {"incidenceAngles", "IncidenceAngleDataPointsFilter (it needs normals and observationDirections)"},
       {"sphericality", "SphericalityDataPointsFilter"},
       {"saliency", "SaliencyDataPointsFilter or SpectralDecompositionDataPointsFilter"},
       {"labels", "SaliencyDataPointsFilter or SpectralDecompositionDataPointsFilter"},
@@ -48,7 +48,8 @@ const Eigen::MatrixXf& require_descriptor(const PointCloud& cloud, const std::st
   if (!cloud.has(name)) {
     const std::string made_by = descriptor_producers(name);
     throw Error(user + " needs the descriptor '" + name + "'" +
-                (made_by.empty() ? std::string(", which no data filter makes; give it in the cloud's file")
+                (made_by.empty() ? ", which no data filter computes; give it in the cloud's file or add "
+                                   "AddDescriptorDataPointsFilter (descriptorName: " + name + ") before it"
                                  : "; add " + made_by + " before it"));
   }
   const Eigen::MatrixXf& d = cloud.descriptor(name);
