@@ -1,8 +1,17 @@
-// Speed of single stages: the point-to-plane solve, kNN queries and the all-kNN of SurfaceNormal.
+// Speed of single stages: the point-to-plane solve, kNN queries, the all-kNN of SurfaceNormal and data filters.
 // Run: build/bench/bench_stages
 #include <benchmark/benchmark.h>
 
 #include "robicp/datasets/perturbation.hpp"
+#include "robicp/filters/add_descriptor.hpp"
+#include "robicp/filters/angle_limit.hpp"
+#include "robicp/filters/covariance_sampling.hpp"
+#include "robicp/filters/cut_at_descriptor_threshold.hpp"
+#include "robicp/filters/incidence_angle.hpp"
+#include "robicp/filters/normal_space.hpp"
+#include "robicp/filters/octree_grid.hpp"
+#include "robicp/filters/orientation.hpp"
+#include "robicp/filters/remove_sensor_bias.hpp"
 #include "robicp/filters/surface_normal.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/matching/kdtree.hpp"
@@ -93,8 +102,60 @@ void BM_MadScaleNthElement(benchmark::State& state) {
     benchmark::DoNotOptimize(*mid);
   }
 }
+
+// Outdoor scan 0 with what the descriptor filters need: normals (knn 10), observation directions (sensor at the
+// origin) and incidence angles.
+const PointCloud& outdoor_described() {
+  static const PointCloud c = [] {
+    PointCloud d = outdoor(0);
+    Rng rng(1);
+    SurfaceNormalOptions o;
+    o.knn = 10;
+    SurfaceNormalFilter(o).apply(d, rng);
+    ObservationDirectionFilter().apply(d, rng);
+    IncidenceAngleFilter().apply(d, rng);
+    return d;
+  }();
+  return c;
+}
+// One data filter on a fresh copy of that cloud per iteration (the copy is not timed).
+void run_filter(benchmark::State& state, const DataFilter& f) {
+  Rng rng(1);
+  for (auto _ : state) {
+    state.PauseTiming();
+    PointCloud c = outdoor_described();
+    state.ResumeTiming();
+    f.apply(c, rng);
+    benchmark::DoNotOptimize(c.points.data());
+  }
+  state.counters["points"] = static_cast<double>(outdoor_described().size());
+}
+// OctreeGrid, at most 10 points per leaf, sampling method 0 first, 1 random, 2 centroid, 3 medoid.
+void BM_OctreeGrid(benchmark::State& state) {
+  OctreeGridOptions o;
+  o.max_points = 10;
+  o.sampling = static_cast<OctreeSampling>(state.range(0));
+  run_filter(state, OctreeGridFilter(o));
+}
+void BM_NormalSpace(benchmark::State& state) { run_filter(state, NormalSpaceFilter(5000)); }
+void BM_CovarianceSampling(benchmark::State& state) { run_filter(state, CovarianceSamplingFilter(5000)); }
+void BM_IncidenceAngle(benchmark::State& state) { run_filter(state, IncidenceAngleFilter()); }
+void BM_CutAtDescriptorThreshold(benchmark::State& state) {
+  run_filter(state, CutAtDescriptorThresholdFilter("incidenceAngles", true, 1.0));
+}
+void BM_AddDescriptor(benchmark::State& state) { run_filter(state, AddDescriptorFilter("deviation", {1, 2, 3})); }
+void BM_RemoveSensorBias(benchmark::State& state) { run_filter(state, RemoveSensorBiasFilter()); }
+void BM_AngleLimit(benchmark::State& state) { run_filter(state, AngleLimitFilter({-90, 90, 0, 180}, false)); }
 }  // namespace
 
+BENCHMARK(BM_OctreeGrid)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NormalSpace)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CovarianceSampling)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IncidenceAngle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CutAtDescriptorThreshold)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AddDescriptor)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RemoveSensorBias)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AngleLimit)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MadScaleRadix)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MadScaleNthElement)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PointToPlaneSolve)->Arg(57000)->Unit(benchmark::kMicrosecond);

@@ -139,6 +139,14 @@ TEST(OctreeGrid, CoincidentPointsEndInOneLeaf) {
   EXPECT_EQ(ids_of(run(octree(1, 0, OctreeSampling::First), c)), (std::vector<int>{0, 4}));
 }
 
+TEST(OctreeGrid, NaNPointsDoNotMoveTheCells) {
+  // The cells are those of the finite points. Point 2 with y NaN is never above a centre in y: in the node of
+  // {0, 1, 2, 3} (centre y = -2) it takes child 4, before {0, 1} (child 6) and {3} (child 7).
+  PointCloud c = axis_points();
+  c.points(1, 2) = kNaN;
+  EXPECT_EQ(ids_of(run(octree(2, 0, OctreeSampling::First), c)), (std::vector<int>{2, 0, 3, 4}));
+}
+
 TEST(OctreeGrid, RegistryParameters) {
   const auto& r = registries().data_filters;
   EXPECT_NO_THROW(r.create("OctreeGridDataPointsFilter", {{"maxPointByNode", "5"}, {"samplingMethod", "3"}}));
@@ -390,4 +398,23 @@ TEST(AngleLimit, DefaultsKeepEverythingOrNothing) {
   const auto& r = registries().data_filters;
   EXPECT_EQ(run(*r.create("AngleLimitDataPointsFilter"), directions()).size(), 7);
   EXPECT_EQ(run(*r.create("AngleLimitDataPointsFilter", {{"removeInside", "0"}}), directions()).size(), 0);
+}
+
+// --- All eight -----------------------------------------------------------------------------------------------
+
+TEST(SamplingFilters, EmptyCloudPassesThrough) {
+  PointCloud c;
+  c.points.resize(3, 0);
+  c.set_descriptor("observationDirections", Eigen::MatrixXf(3, 0));
+  for (auto s : {OctreeSampling::First, OctreeSampling::Random, OctreeSampling::Centroid, OctreeSampling::Medoid})
+    c = run(octree(1, 0, s), c);
+  c = run(NormalSpaceFilter(), c);
+  c = run(CovarianceSamplingFilter(), c);
+  c = run(IncidenceAngleFilter(), c);
+  c = run(CutAtDescriptorThresholdFilter("incidenceAngles"), c);
+  c = run(AddDescriptorFilter("deviation", {1, 2}), c);
+  c = run(RemoveSensorBiasFilter(), c);
+  c = run(AngleLimitFilter({-90, 90, 0, 180}), c);
+  EXPECT_TRUE(c.empty());
+  EXPECT_EQ(c.descriptor("deviation").rows(), 2);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 
 namespace robicp {
 
@@ -59,7 +60,11 @@ OctreeLeaves octree_leaves(const Matrix3Xf& points, size_t max_points, float max
   out.ids.resize(static_cast<size_t>(points.cols()));
   for (size_t i = 0; i < out.ids.size(); ++i) out.ids[i] = static_cast<Index>(i);
   if (!out.ids.empty()) {
-    const Eigen::Vector3f lo = points.rowwise().minCoeff(), hi = points.rowwise().maxCoeff();
+    // The box of the finite points: a NaN corner would send every point down one path.
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity()), hi = -lo;
+    for (Index i = 0; i < points.cols(); ++i)
+      if (points.col(i).allFinite()) lo = lo.cwiseMin(points.col(i)), hi = hi.cwiseMax(points.col(i));
+    if (!(lo.array() <= hi.array()).all()) lo = hi = Eigen::Vector3f::Zero();
     const Eigen::Vector3f extent = hi - lo;
     Builder(points, max_points, max_size, out).split(0, out.ids.size(), lo + extent * 0.5f, extent.maxCoeff() * 0.5f);
   }
