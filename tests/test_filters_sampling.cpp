@@ -18,6 +18,7 @@
 #include "robicp/filters/remove_sensor_bias.hpp"
 #include "robicp/pipeline/config.hpp"
 #include "robicp/pipeline/icp.hpp"
+#include "support/test_support.hpp"
 
 using namespace robicp;
 
@@ -417,4 +418,25 @@ TEST(SamplingFilters, EmptyCloudPassesThrough) {
   c = run(AngleLimitFilter({-90, 90, 0, 180}), c);
   EXPECT_TRUE(c.empty());
   EXPECT_EQ(c.descriptor("deviation").rows(), 2);
+}
+
+// Each subsampler, as the reading's only filter, leaves enough of the room to recover a known pose.
+TEST(SamplingFilters, SubsampledReadingRegistersTheRoom) {
+  const PointCloud ref = test::make_room(15000, 3);
+  PointCloud read = test::make_room(15000, 4);
+  const Eigen::Isometry3d truth = test::random_transform(5, 0.2, 4);
+  read.transform(truth.inverse());
+  for (const std::string filter : {"OctreeGridDataPointsFilter: {maxPointByNode: 8, samplingMethod: 2}",
+                                   "NormalSpaceDataPointsFilter: {nbSample: 2000}",
+                                   "CovarianceSamplingDataPointsFilter: {nbSample: 2000}"}) {
+    const Icp icp(parse_pipeline("readingDataPointsFilters:\n  - " + filter +
+                                 "\nerrorMinimizer: PointToPlaneErrorMinimizer\n"
+                                 "transformationCheckers:\n"
+                                 "  - DifferentialTransformationChecker: {minDiffRotErr: 0.00001, minDiffTransErr: 0.00001}\n"
+                                 "  - CounterTransformationChecker: {maxIterationCount: 60}\n"));
+    const Result r = icp(read, ref, Eigen::Isometry3d::Identity());
+    ASSERT_TRUE(r.ok()) << filter << ": " << r.message;
+    EXPECT_LT(translation_error(truth, r.transform), 0.01) << filter;
+    EXPECT_LT(rotation_error(truth, r.transform), 0.2) << filter;
+  }
 }
