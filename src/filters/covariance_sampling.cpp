@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <functional>
 #include <memory>
-#include <utility>
 #include <vector>
 
 #include "keep_if.hpp"
@@ -15,7 +17,6 @@ namespace robicp {
 
 namespace {
 
-using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
@@ -54,17 +55,32 @@ Constraints constraints(const Matrix3Xf& pts, const Matrix3Xf& normals, TorqueNo
   return {pts, normals, centre, 1 / torque_length(pts, centre, norm)};
 }
 
-// The first `m` ids by decreasing |proj|, ties by index: what libpointmatcher's stable sort puts first.
-std::vector<Index> top_ids(const Eigen::RowVectorXd& proj, size_t m, std::vector<std::pair<double, Index>>& key) {
-  key.resize(static_cast<size_t>(proj.size()));
-  for (Index i = 0; i < proj.size(); ++i) key[i] = {std::isnan(proj[i]) ? 0.0 : -std::abs(proj[i]), i};  // NaN: no order
-  const auto mid = key.begin() + static_cast<std::ptrdiff_t>(m);
-  std::nth_element(key.begin(), mid, key.end());  // then a sort of the first m: faster than a partial_sort's heap
-  std::sort(key.begin(), mid);
-  std::vector<Index> ids(m);
-  for (size_t j = 0; j < m; ++j) ids[j] = key[j].second;
-  return ids;
-}
+// The ids by decreasing |v_i . x_k|, ties by index (libpointmatcher's stable sort), taken from the top. A heap,
+// as the picks use only the first few entries of each list, of 8-byte keys, as its memory is most of the cost.
+class Ranking {
+ public:
+  void reserve(Index n) { key_.reserve(static_cast<size_t>(n)); }
+  // The key orders by magnitude (in float, libpointmatcher's precision; NaN as 0), then by index.
+  void add(double proj, Index i) {
+    const float m = std::isnan(proj) ? 0.f : static_cast<float>(std::abs(proj));
+    std::uint32_t bits;
+    std::memcpy(&bits, &m, sizeof bits);  // a non-negative float's bits grow with it
+    key_.push_back(static_cast<std::uint64_t>(~bits) << 32 | static_cast<std::uint32_t>(i));
+  }
+  void build() { std::make_heap(key_.begin(), key_.end(), std::greater<>()); }
+  // The first id not yet picked (one always is left: fewer than N points are picked).
+  Index next(const std::vector<bool>& picked) {
+    for (;;) {
+      std::pop_heap(key_.begin(), key_.end(), std::greater<>());
+      const Index id = static_cast<Index>(key_.back() & 0xFFFFFFFFu);
+      key_.pop_back();
+      if (!picked[id]) return id;
+    }
+  }
+
+ private:
+  std::vector<std::uint64_t> key_;  // smallest on top
+};
 
 }  // namespace
 
@@ -79,25 +95,24 @@ void CovarianceSamplingFilter::apply(PointCloud& cloud, Rng&) const {
   // EigenSolver leaves the order unspecified, which only matters for ties between the totals below).
   const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(cov, Eigen::ComputeEigenvectors);
   const Matrix6d basis_t = eig.eigenvectors().transpose();
-  Matrix6Xd proj(6, n);  // row k: v_i . x_k
-  for (Index i = 0; i < n; ++i) proj.col(i) = basis_t * v(i);
-  // A list is consumed by its own picks and by skipping points picked from others: 2 nbSample at most.
-  const size_t m = static_cast<size_t>(std::min<Index>(n, 2 * nb_sample_));
-  std::array<std::vector<Index>, 6> list;
-  std::array<size_t, 6> head{};
-  std::vector<std::pair<double, Index>> key;
-  for (int k = 0; k < 6; ++k) list[k] = top_ids(proj.row(k), m, key);
+  std::array<Ranking, 6> lists;
+  for (Ranking& l : lists) l.reserve(n);
+  for (Index i = 0; i < n; ++i) {
+    const Vector6d proj = basis_t * v(i);  // v_i . x_k
+    for (int k = 0; k < 6; ++k) lists[k].add(proj[k], i);
+  }
+  for (Ranking& l : lists) l.build();
   std::array<double, 6> total{};  // sum of squared magnitudes constraining each eigenvector
   std::vector<bool> picked(static_cast<size_t>(n), false);
   std::vector<Index> keep;
   keep.reserve(static_cast<size_t>(nb_sample_));
   for (Index s = 0; s < nb_sample_; ++s) {
     const int k = static_cast<int>(std::min_element(total.begin(), total.end()) - total.begin());
-    while (picked[list[k][head[k]]]) ++head[k];
-    const Index id = list[k][head[k]++];
+    const Index id = lists[k].next(picked);
     picked[id] = true;
     keep.push_back(id);
-    for (int j = 0; j < 6; ++j) total[j] += proj(j, id) * proj(j, id);
+    const Vector6d proj = basis_t * v(id);
+    for (int j = 0; j < 6; ++j) total[j] += proj[j] * proj[j];
   }
   keep_ids(cloud, std::move(keep));  // in the cloud's order (libpointmatcher's column swaps scramble it)
 }

@@ -21,7 +21,6 @@ class CovarianceSamplingFilter : public DataFilter {
   static std::unique_ptr<DataFilter> create(const Params& params);
   std::string name() const override { return "CovarianceSamplingDataPointsFilter"; }
   void apply(PointCloud& cloud, Rng& rng) const override;
-  std::uint64_t working_bytes(Index points) const override { return 128 * static_cast<std::uint64_t>(points); }
 
  private:
   Index nb_sample_;
