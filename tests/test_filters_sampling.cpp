@@ -208,7 +208,8 @@ TEST(NormalSpace, SeededByChainAndParameter) {
 TEST(NormalSpace, MissingNormalsNamesThem) {
   const std::string e = error_of(NormalSpaceFilter(2), axis_points());
   EXPECT_TRUE(contains(e, "NormalSpaceDataPointsFilter") && contains(e, "normals") &&
-              contains(e, "SurfaceNormalDataPointsFilter")) << e;
+              contains(e, "SurfaceNormalDataPointsFilter"))
+      << e;
 }
 
 // --- CovarianceSampling --------------------------------------------------------------------------------------
@@ -295,7 +296,8 @@ TEST(CutAtDescriptorThreshold, CutsAboveOrBelowKeepingEqualValues) {
 TEST(CutAtDescriptorThreshold, MissingDescriptorNamesItAndItsMaker) {
   std::string e = error_of(CutAtDescriptorThresholdFilter("densities"), axis_points());
   EXPECT_TRUE(contains(e, "CutAtDescriptorThresholdDataPointsFilter") && contains(e, "'densities'") &&
-              contains(e, "SurfaceNormalDataPointsFilter (keepDensities: 1)")) << e;
+              contains(e, "SurfaceNormalDataPointsFilter (keepDensities: 1)"))
+      << e;
   e = error_of(CutAtDescriptorThresholdFilter("none"), axis_points());  // the default name
   EXPECT_TRUE(contains(e, "'none'") && contains(e, "AddDescriptorDataPointsFilter (descriptorName: none)")) << e;
 }
@@ -375,7 +377,8 @@ TEST(RemoveSensorBias, MissingIncidenceAnglesNamesItsFilter) {
   c.set_descriptor("observationDirections", -c.points);
   const std::string e = error_of(RemoveSensorBiasFilter(), c);
   EXPECT_TRUE(contains(e, "RemoveSensorBiasDataPointsFilter") && contains(e, "'incidenceAngles'") &&
-              contains(e, "IncidenceAngleDataPointsFilter")) << e;
+              contains(e, "IncidenceAngleDataPointsFilter"))
+      << e;
 }
 
 // --- AngleLimit ----------------------------------------------------------------------------------------------
@@ -426,14 +429,15 @@ TEST(SamplingFilters, SubsampledReadingRegistersTheRoom) {
   PointCloud read = test::make_room(15000, 4);
   const Eigen::Isometry3d truth = test::random_transform(5, 0.2, 4);
   read.transform(truth.inverse());
-  for (const std::string filter : {"OctreeGridDataPointsFilter: {maxPointByNode: 8, samplingMethod: 2}",
-                                   "NormalSpaceDataPointsFilter: {nbSample: 2000}",
-                                   "CovarianceSamplingDataPointsFilter: {nbSample: 2000}"}) {
-    const Icp icp(parse_pipeline("readingDataPointsFilters:\n  - " + filter +
-                                 "\nerrorMinimizer: PointToPlaneErrorMinimizer\n"
-                                 "transformationCheckers:\n"
-                                 "  - DifferentialTransformationChecker: {minDiffRotErr: 0.00001, minDiffTransErr: 0.00001}\n"
-                                 "  - CounterTransformationChecker: {maxIterationCount: 60}\n"));
+  for (const std::string filter :
+       {"OctreeGridDataPointsFilter: {maxPointByNode: 8, samplingMethod: 2}",
+        "NormalSpaceDataPointsFilter: {nbSample: 2000}", "CovarianceSamplingDataPointsFilter: {nbSample: 2000}"}) {
+    const Icp icp(
+        parse_pipeline("readingDataPointsFilters:\n  - " + filter +
+                       "\nerrorMinimizer: PointToPlaneErrorMinimizer\n"
+                       "transformationCheckers:\n"
+                       "  - DifferentialTransformationChecker: {minDiffRotErr: 0.00001, minDiffTransErr: 0.00001}\n"
+                       "  - CounterTransformationChecker: {maxIterationCount: 60}\n"));
     const Result r = icp(read, ref, Eigen::Isometry3d::Identity());
     ASSERT_TRUE(r.ok()) << filter << ": " << r.message;
     EXPECT_LT(translation_error(truth, r.transform), 0.01) << filter;

@@ -22,7 +22,8 @@ std::vector<float> parse_list(const std::string& text, const std::string& where)
     const std::string item = text.substr(pos, comma - pos);
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
-    if (end == item.c_str() || item.find_first_not_of(' ', static_cast<size_t>(end - item.c_str())) != std::string::npos)
+    if (end == item.c_str() ||
+        item.find_first_not_of(' ', static_cast<size_t>(end - item.c_str())) != std::string::npos)
       throw ConfigError(where + ": '" + item + "' is not a number");
     out.push_back(static_cast<float>(v));
     pos = comma + (comma < close ? 1 : 0);
@@ -42,10 +43,8 @@ void AddDescriptorFilter::apply(PointCloud& cloud, Rng&) const {
     throw Error(name() + ": cannot overwrite the descriptor '" + descriptor_ + "' of dimension " +
                 std::to_string(rows) + " with one of dimension " + std::to_string(dim));
   Eigen::MatrixXf d = Eigen::Map<const Eigen::VectorXf>(values_.data(), dim).replicate(1, cloud.size());
-  if (descriptor_ == "normals")
-    cloud.normals = d;
-  else
-    cloud.set_descriptor(descriptor_, std::move(d));
+  if (descriptor_ == "normals") cloud.normals = d;
+  else cloud.set_descriptor(descriptor_, std::move(d));
 }
 
 ModuleSpec AddDescriptorFilter::spec() {

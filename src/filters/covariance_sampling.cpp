@@ -121,8 +121,10 @@ ModuleSpec CovarianceSamplingFilter::spec() {
   return {"CovarianceSamplingDataPointsFilter",
           "Subsampling: nbSample geometrically stable points (covariance sampling, Gelfand 2003); needs normals",
           {int_param("nbSample", 5000, "number of points to keep", 1, 4294967295.0),
-           int_param("torqueNorm", 1, "torque scale L: 0 none (L = 1), 1 mean distance to the centroid, 2 half the "
-                     "largest bounding-box side", 0, 2)}};
+           int_param("torqueNorm", 1,
+                     "torque scale L: 0 none (L = 1), 1 mean distance to the centroid, 2 half the "
+                     "largest bounding-box side",
+                     0, 2)}};
 }
 
 std::unique_ptr<DataFilter> CovarianceSamplingFilter::create(const Params& p) {

@@ -13,10 +13,8 @@ void CutAtDescriptorThresholdFilter::apply(PointCloud& cloud, Rng&) const {
   const Eigen::MatrixXf values = descriptor_ == "normals" ? Eigen::MatrixXf(require_normals(cloud, name()).row(0))
                                                           : require_descriptor(cloud, descriptor_, name()).row(0);
   const float t = static_cast<float>(threshold_);  // compared in the descriptor's precision, as libpointmatcher
-  if (cut_larger_)
-    keep_if(cloud, [&](Index i) { return values(0, i) <= t; });
-  else
-    keep_if(cloud, [&](Index i) { return values(0, i) >= t; });
+  if (cut_larger_) keep_if(cloud, [&](Index i) { return values(0, i) <= t; });
+  else keep_if(cloud, [&](Index i) { return values(0, i) >= t; });
 }
 
 ModuleSpec CutAtDescriptorThresholdFilter::spec() {

@@ -18,8 +18,8 @@ void IncidenceAngleFilter::apply(PointCloud& cloud, Rng&) const {
     const double cos = normals.col(i).cast<double>().dot(dirs.col(i).cast<double>()) / len;
     // Clamped so that rounding past +-1 is no NaN; a point at the sensor (len 0) has no angle: NaN, where
     // libpointmatcher's normalized() of a zero vector gives pi / 2.
-    angles(0, i) = len > 0 ? static_cast<float>(std::acos(std::clamp(cos, -1.0, 1.0)))
-                           : std::numeric_limits<float>::quiet_NaN();
+    angles(0, i) =
+        len > 0 ? static_cast<float>(std::acos(std::clamp(cos, -1.0, 1.0))) : std::numeric_limits<float>::quiet_NaN();
   }
   cloud.set_descriptor("incidenceAngles", std::move(angles));
 }
@@ -31,6 +31,8 @@ ModuleSpec IncidenceAngleFilter::spec() {
           {}};
 }
 
-std::unique_ptr<DataFilter> IncidenceAngleFilter::create(const Params&) { return std::make_unique<IncidenceAngleFilter>(); }
+std::unique_ptr<DataFilter> IncidenceAngleFilter::create(const Params&) {
+  return std::make_unique<IncidenceAngleFilter>();
+}
 
 }  // namespace robicp

@@ -66,9 +66,11 @@ void NormalSpaceFilter::apply(PointCloud& cloud, Rng& rng) const {
   std::vector<Index> keep;
   keep.reserve(static_cast<size_t>(nb_sample_));
   for (Index s = 0; s < nb_sample_; ++s) {
-    const size_t slot = std::min(open.size() - 1, static_cast<size_t>(draw.uniform() * static_cast<double>(open.size())));
+    const size_t slot =
+        std::min(open.size() - 1, static_cast<size_t>(draw.uniform() * static_cast<double>(open.size())));
     const size_t k = open[slot], left = end[k] - b.begin[k];
-    const size_t pick = b.begin[k] + std::min(left - 1, static_cast<size_t>(draw.uniform() * static_cast<double>(left)));
+    const size_t pick =
+        b.begin[k] + std::min(left - 1, static_cast<size_t>(draw.uniform() * static_cast<double>(left)));
     keep.push_back(b.ids[pick]);
     std::swap(b.ids[pick], b.ids[--end[k]]);
     if (end[k] == b.begin[k]) open[slot] = open.back(), open.pop_back();

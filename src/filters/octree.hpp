@@ -12,8 +12,8 @@
 namespace robicp {
 
 struct OctreeLeaves {
-  std::vector<Index> ids;      // point indices, leaf after leaf; increasing within a leaf
-  std::vector<size_t> begin;   // leaf l holds ids[begin[l] .. begin[l + 1])
+  std::vector<Index> ids;     // point indices, leaf after leaf; increasing within a leaf
+  std::vector<size_t> begin;  // leaf l holds ids[begin[l] .. begin[l + 1])
   Index count() const { return static_cast<Index>(begin.size()) - 1; }
   size_t size(Index leaf) const { return begin[leaf + 1] - begin[leaf]; }
 };

@@ -64,7 +64,8 @@ void OctreeGridFilter::apply(PointCloud& cloud, Rng& rng) const {
   for (Index l = 0; l < leaves.count(); ++l) {
     const size_t b = leaves.begin[l], n = leaves.size(l);
     switch (o_.sampling) {
-      case OctreeSampling::Random:  // uniform over the leaf: libpointmatcher's (n-1) rand()/RAND_MAX all but skips the last point
+      // Uniform over the leaf: libpointmatcher's index (n - 1) rand() / RAND_MAX all but skips the last point.
+      case OctreeSampling::Random:
         keep[l] = leaves.ids[b + std::min(n - 1, static_cast<size_t>(rng.uniform() * static_cast<double>(n)))];
         break;
       case OctreeSampling::Medoid: keep[l] = medoid(cloud.points, leaves, l); break;
@@ -80,8 +81,8 @@ ModuleSpec OctreeGridFilter::spec() {
           {bool_param("buildParallel", true, "accepted for libpointmatcher configs; the result does not depend on it"),
            int_param("maxPointByNode", 1, "a node with at most this many points is not split", 1, 4294967295.0),
            double_param("maxSizeByNode", 0, "a node whose side is at most this (m) is not split", 0),
-           int_param("samplingMethod", 0, "0 first point, 1 random point, 2 centroid, 3 medoid (point nearest the centroid)",
-                     0, 3)}};
+           int_param("samplingMethod", 0,
+                     "0 first point, 1 random point, 2 centroid, 3 medoid (point nearest the centroid)", 0, 3)}};
 }
 
 std::unique_ptr<DataFilter> OctreeGridFilter::create(const Params& p) {

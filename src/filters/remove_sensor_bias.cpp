@@ -11,10 +11,10 @@ namespace robicp {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kPulseLength = 50e-9;      // s
-constexpr double kPulseIntensity = 0.39;    // W m^-2
-constexpr double kWavelength = 905e-9;      // m
-constexpr double kLightSpeed = 299792458.0; // m s^-1
+constexpr double kPulseLength = 50e-9;       // s
+constexpr double kPulseIntensity = 0.39;     // W m^-2
+constexpr double kWavelength = 905e-9;       // m
+constexpr double kLightSpeed = 299792458.0;  // m s^-1
 
 // Beam aperture (rad) and the weights of the two bias terms, fitted per sensor (libpointmatcher's values).
 struct Lidar {

@@ -48,8 +48,8 @@ const Eigen::MatrixXf& require_descriptor(const PointCloud& cloud, const std::st
   if (!cloud.has(name)) {
     const std::string made_by = descriptor_producers(name);
     throw Error(user + " needs the descriptor '" + name + "'" +
-                (made_by.empty() ? ", which no data filter computes; give it in the cloud's file or add "
-                                   "AddDescriptorDataPointsFilter (descriptorName: " + name + ") before it"
+                (made_by.empty() ? ", which no data filter computes; give it in the cloud's file or add " +
+                                       ("AddDescriptorDataPointsFilter (descriptorName: " + name + ") before it")
                                  : "; add " + made_by + " before it"));
   }
   const Eigen::MatrixXf& d = cloud.descriptor(name);
