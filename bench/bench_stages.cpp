@@ -6,6 +6,8 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "robicp/datasets/perturbation.hpp"
 #include "robicp/filters/data_filter.hpp"
@@ -100,16 +102,17 @@ void BM_MadScaleNthElement(benchmark::State& state) {
   }
 }
 
-// One data filter, built by the registry as a config names it, on outdoor scan 0 (a fresh copy per run, not timed);
-// `normals`, if not empty, are the parameters of a SurfaceNormal run first (not timed), as the suite's chains do.
+// One data filter, built by the registry as a config names it, on outdoor scan 0 (a fresh copy per run, not timed)
+// after the filters of `before` (not timed), which add what it reads, as the suite's chains do.
 using ParamMap = std::map<std::string, std::string>;
-void BM_SuiteFilter(benchmark::State& state, const std::string& name, const ParamMap& params, const ParamMap& normals) {
+using Before = std::vector<std::pair<std::string, ParamMap>>;
+void BM_DataFilter(benchmark::State& state, const std::string& name, const ParamMap& params, const Before& before) {
   Registry<DataFilter> registry("data filter");
   register_data_filters(registry);
   const std::unique_ptr<DataFilter> filter = registry.create(name, params);
   PointCloud input = outdoor(0);
   Rng rng(1);
-  if (!normals.empty()) registry.create("SurfaceNormalDataPointsFilter", normals)->apply(input, rng);
+  for (const auto& [prior, prior_params] : before) registry.create(prior, prior_params)->apply(input, rng);
   Index kept = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -120,34 +123,66 @@ void BM_SuiteFilter(benchmark::State& state, const std::string& name, const Para
   }
   state.counters["points_kept"] = static_cast<double>(kept);
 }
+const Before kNormals = {{"SurfaceNormalDataPointsFilter", {{"knn", "10"}}}};
+const Before kNormalsAndAngles = {{"SurfaceNormalDataPointsFilter", {{"knn", "10"}}},
+                                  {"ObservationDirectionDataPointsFilter", {}},
+                                  {"IncidenceAngleDataPointsFilter", {}}};
 }  // namespace
 
 // The suite's parameters (icp_data/*.yaml).
-BENCHMARK_CAPTURE(BM_SuiteFilter, SamplingSurfaceNormal_bins, "SamplingSurfaceNormalDataPointsFilter",
+BENCHMARK_CAPTURE(BM_DataFilter, SamplingSurfaceNormal_bins, "SamplingSurfaceNormalDataPointsFilter",
                   {{"knn", "10"}, {"ratio", "0.666666"}, {"samplingMethod", "1"}, {"averageExistingDescriptors", "0"}},
                   {})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, SamplingSurfaceNormal_random, "SamplingSurfaceNormalDataPointsFilter",
+BENCHMARK_CAPTURE(BM_DataFilter, SamplingSurfaceNormal_random, "SamplingSurfaceNormalDataPointsFilter",
                   {{"knn", "10"}, {"ratio", "0.7"}, {"samplingMethod", "0"}}, {})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, MaxQuantileOnAxis, "MaxQuantileOnAxisDataPointsFilter", {{"ratio", "0.72"}}, {})
+BENCHMARK_CAPTURE(BM_DataFilter, MaxQuantileOnAxis, "MaxQuantileOnAxisDataPointsFilter", {{"ratio", "0.72"}}, {})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, MaxPointCount, "MaxPointCountDataPointsFilter", {{"maxCount", "500"}}, {})
+BENCHMARK_CAPTURE(BM_DataFilter, MaxPointCount, "MaxPointCountDataPointsFilter", {{"maxCount", "500"}}, {})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, FixStepSampling, "FixStepSamplingDataPointsFilter",
+BENCHMARK_CAPTURE(BM_DataFilter, FixStepSampling, "FixStepSamplingDataPointsFilter",
                   {{"startStep", "10"}, {"endStep", "10"}, {"stepMult", "1"}}, {})->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, DistanceLimit, "DistanceLimitDataPointsFilter",
+BENCHMARK_CAPTURE(BM_DataFilter, DistanceLimit, "DistanceLimitDataPointsFilter",
                   {{"dist", "200"}, {"removeInside", "0"}}, {})->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, Shadow, "ShadowDataPointsFilter", {{"eps", "0.00001"}}, {{"knn", "10"}})
+BENCHMARK_CAPTURE(BM_DataFilter, Shadow, "ShadowDataPointsFilter", {{"eps", "0.00001"}}, kNormals)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, SimpleSensorNoise, "SimpleSensorNoiseDataPointsFilter", {{"gain", "2"}}, {})
+BENCHMARK_CAPTURE(BM_DataFilter, SimpleSensorNoise, "SimpleSensorNoiseDataPointsFilter", {{"gain", "2"}}, {})
     ->Unit(benchmark::kMicrosecond);
 // libpointmatcher's defaults; Sphericality reads SurfaceNormal's eigenvalues.
-BENCHMARK_CAPTURE(BM_SuiteFilter, Sphericality, "SphericalityDataPointsFilter", {}, {{"keepEigenValues", "1"}})
+BENCHMARK_CAPTURE(BM_DataFilter, Sphericality, "SphericalityDataPointsFilter", {},
+                  {{"SurfaceNormalDataPointsFilter", {{"keepEigenValues", "1"}}}})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, Elipsoids, "ElipsoidsDataPointsFilter", {}, {})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, Gestalt, "GestaltDataPointsFilter", {}, {})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, Saliency, "SaliencyDataPointsFilter", {}, {})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SuiteFilter, SpectralDecomposition, "SpectralDecompositionDataPointsFilter", {}, {})
+BENCHMARK_CAPTURE(BM_DataFilter, Elipsoids, "ElipsoidsDataPointsFilter", {}, {})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, Gestalt, "GestaltDataPointsFilter", {}, {})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, Saliency, "SaliencyDataPointsFilter", {}, {})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, SpectralDecomposition, "SpectralDecompositionDataPointsFilter", {}, {})
     ->Unit(benchmark::kMillisecond);
+// Sampling and descriptor filters (libpointmatcher's defaults unless given) after normals, observation
+// directions and incidence angles.
+BENCHMARK_CAPTURE(BM_DataFilter, OctreeGrid_first, "OctreeGridDataPointsFilter", {{"maxPointByNode", "10"}},
+                  kNormalsAndAngles)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, OctreeGrid_random, "OctreeGridDataPointsFilter",
+                  {{"maxPointByNode", "10"}, {"samplingMethod", "1"}}, kNormalsAndAngles)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, OctreeGrid_centroid, "OctreeGridDataPointsFilter",
+                  {{"maxPointByNode", "10"}, {"samplingMethod", "2"}}, kNormalsAndAngles)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, OctreeGrid_medoid, "OctreeGridDataPointsFilter",
+                  {{"maxPointByNode", "10"}, {"samplingMethod", "3"}}, kNormalsAndAngles)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, NormalSpace, "NormalSpaceDataPointsFilter", {}, kNormalsAndAngles)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, CovarianceSampling, "CovarianceSamplingDataPointsFilter", {}, kNormalsAndAngles)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, IncidenceAngle, "IncidenceAngleDataPointsFilter", {}, kNormalsAndAngles)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, CutAtDescriptorThreshold, "CutAtDescriptorThresholdDataPointsFilter",
+                  {{"descName", "incidenceAngles"}, {"threshold", "1"}}, kNormalsAndAngles)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, AddDescriptor, "AddDescriptorDataPointsFilter",
+                  {{"descriptorName", "deviation"}, {"descriptorDimension", "3"}, {"descriptorValues", "[1, 2, 3]"}},
+                  kNormalsAndAngles)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, RemoveSensorBias, "RemoveSensorBiasDataPointsFilter", {}, kNormalsAndAngles)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DataFilter, AngleLimit, "AngleLimitDataPointsFilter",
+                  {{"phiMin", "-90"}, {"phiMax", "90"}, {"thetaMin", "0"}, {"thetaMax", "180"}, {"removeInside", "0"}},
+                  kNormalsAndAngles)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MadScaleRadix)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MadScaleNthElement)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PointToPlaneSolve)->Arg(57000)->Unit(benchmark::kMicrosecond);
