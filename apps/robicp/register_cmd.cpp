@@ -23,6 +23,12 @@ void print_times(const StageTimes& t) {
               1e3 * t.minimization, 1e3 * t.checking, 1e3 * t.total);
 }
 
+void print_covariance(const Matrix6d& C) {
+  std::printf("covariance (rx ry rz [rad], tx ty tz [m]; left perturbation in the reference frame):\n");
+  for (int r = 0; r < 6; ++r)
+    std::printf("%11.3e %11.3e %11.3e %11.3e %11.3e %11.3e\n", C(r, 0), C(r, 1), C(r, 2), C(r, 3), C(r, 4), C(r, 5));
+}
+
 int run(const RegisterOptions& o) {
   const Icp icp(o.config.empty() ? default_pipeline() : load_pipeline(o.config));
   const PointCloud reference = read_cloud(o.reference);
@@ -30,7 +36,9 @@ int run(const RegisterOptions& o) {
   const Eigen::Isometry3d initial = o.initial.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.initial);
   const Result r = icp(reading, reference, initial, o.seed);
 
-  std::printf("transform (reading -> reference):\n%s", format_transform(r.transform).c_str());
+  std::printf("transform (reading -> reference):\n%s", format_transform(r.matrix()).c_str());
+  if (r.scale != 1) std::printf("scale: %.9g (the 4x4 is [scale R | t])\n", r.scale);
+  if (r.covariance) print_covariance(*r.covariance);
   std::printf("status: %s after %d iterations%s%s\n", to_string(r.status), r.iterations,
               r.message.empty() ? "" : " (", r.message.empty() ? "" : (r.message + ")").c_str());
   if (r.refined_at > 0) std::printf("coarse-to-fine scale refined after iteration %d\n", r.refined_at);
@@ -38,9 +46,10 @@ int run(const RegisterOptions& o) {
   std::printf("points after filters: reading %ld, reference %ld; inlier ratio %.3f\n",
               static_cast<long>(r.reading_points), static_cast<long>(r.reference_points), r.inlier_ratio);
   print_times(r.times);
-  if (!o.output.empty()) write_transform(o.output, r.transform);
+  if (!o.output.empty()) write_transform(o.output, r.matrix());
   if (!o.aligned.empty()) {
     PointCloud moved = reading;
+    if (r.scale != 1) moved.points *= static_cast<float>(r.scale);  // p -> transform (scale p)
     moved.transform(r.transform);
     write_cloud(o.aligned, moved);
   }

@@ -7,7 +7,6 @@
 
 namespace robicp {
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 // min_x sum_m w_m (J_m . x - d_m)^2 with x = (omega, t), J_m = [p_m x n_m ; n_m], d_m = n_m . (q_m - p_m):

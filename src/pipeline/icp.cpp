@@ -90,9 +90,30 @@ Eigen::Isometry3d centred(const Eigen::Isometry3d& T, const Reference& ref) {
   const Eigen::Isometry3d centre(Eigen::Translation3d(ref.origin));
   return centre.inverse() * T * centre;
 }
-Eigen::Isometry3d uncentred(const Eigen::Isometry3d& T, const Reference& ref) {
+// The rigid part of q = o + T (scale (p - o)), the centred map uncentred: C T Translation(-scale o).
+Eigen::Isometry3d uncentred(const Eigen::Isometry3d& T, double scale, const Reference& ref) {
   const Eigen::Isometry3d centre(Eigen::Translation3d(ref.origin));
-  return centre * T * centre.inverse();
+  if (scale == 1) return centre * T * centre.inverse();
+  return centre * T * Eigen::Translation3d(-scale * ref.origin);
+}
+
+// A left perturbation exp(omega, t) in the centred frame is exp(omega, t + o x omega) in the reference's.
+Matrix6d uncentred(const Matrix6d& covariance, const Reference& ref) {
+  Matrix6d A = Matrix6d::Identity();
+  A.block<3, 3>(3, 0) << 0, -ref.origin.z(), ref.origin.y(), ref.origin.z(), 0, -ref.origin.x(), -ref.origin.y(),
+      ref.origin.x(), 0;
+  const Matrix6d C = A * covariance * A.transpose();
+  return 0.5 * (C + C.transpose());  // exactly symmetric
+}
+
+// T <- step o T for maps p -> T (s p): after the step p -> D (s_d p), the rotation is R_d R, the translation
+// s_d R_d t + t_d and the scale s_d s.
+void compose(const MinimizerResult& step, Eigen::Isometry3d& T, double& scale) {
+  if (step.scale != 1) {
+    T.translation() *= step.scale;
+    scale *= step.scale;
+  }
+  T = step.delta * T;
 }
 
 void check_start(const PreparedStart& start, const PointCloud& reading, const Reference& ref,
@@ -110,6 +131,12 @@ void stop(const Verdict& v, Result& r) {
   if (!r.degenerate || v.status == CheckStatus::Failed) r.message = v.why;
 }
 }  // namespace
+
+Eigen::Matrix4d Result::matrix() const {
+  Eigen::Matrix4d M = transform.matrix();
+  M.topLeftCorner<3, 3>() *= scale;
+  return M;
+}
 
 std::shared_ptr<const PreparedStart> Icp::prepare_start(const PointCloud& reading, const Reference& ref,
                                                         const Eigen::Isometry3d& initial) const {
@@ -160,17 +187,22 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     check_start(*start, reading, ref, initial, pipeline_.matcher);
   }
   Eigen::Isometry3d T = centred(initial, ref);
+  double scale = 1;
   Registration reg(pipeline_, {needs_point_to_plane_, needs_match_statistics_}, ref, own ? *own : *start,
                    own ? std::move(own->knn) : start->knn, T, r);  // a shared start is copied, an own one taken
   for (int it = 0;; ++it) {
-    if (!reg.match(T, it)) break;    // stage 2: the pairs m of Eq. 3, kNN within maxDist
+    if (!reg.match(T, it, scale)) break;  // stage 2: the pairs m of Eq. 3, kNN within maxDist
     if (!reg.weigh(it)) break;       // stage 3: w(e_m) of Table I, e = |Tp - q| / s (Eq. 2, Sec. III-C)
     MinimizerResult step;
     if (!reg.minimize(step)) break;  // stage 4: the weighted least squares of Eq. 3
     const Eigen::Isometry3d previous = T;
-    T = step.delta * T;
+    const double previous_scale = scale;
+    compose(step, T, scale);
+    r.covariance = step.covariance;
     r.iterations = it + 1;
-    const Verdict v = reg.check(previous, T);  // transformation checking (Table II)
+    const bool finite = T.matrix().allFinite();
+    const Verdict v = reg.check(previous, T);  // transformation checking (Table II), on the rigid part
+    if (!finite) scale = previous_scale;       // check() undid T
     if (v.status == CheckStatus::Continue) continue;
     if (v.status == CheckStatus::Converged && !v.capped && reg.refine()) {  // coarse to fine: s afresh (Sec. III-C)
       r.refined_at = it + 1;
@@ -179,7 +211,9 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     stop(v, r);
     break;
   }
-  r.transform = uncentred(T, ref);
+  r.transform = uncentred(T, scale, ref);
+  r.scale = scale;
+  if (r.covariance) r.covariance = uncentred(*r.covariance, ref);
   r.times.total = since(t_start);
   return r;
 }

@@ -18,9 +18,9 @@ struct PreparedStart {
   PreparedStart(const KdTree& tree, int k, float max_dist) : knn(tree, k, max_dist) {}
 };
 
-// `local` moved by T in float (the same rounding for prepare_start and the loop).
-inline void move_points(const Eigen::Isometry3d& T, const Matrix3Xf& local, Matrix3Xf& moved) {
-  const Eigen::Matrix3f R = T.linear().cast<float>();
+// `local` moved by p -> T (scale p) in float (the same rounding for prepare_start and the loop).
+inline void move_points(const Eigen::Isometry3d& T, const Matrix3Xf& local, Matrix3Xf& moved, double scale = 1) {
+  const Eigen::Matrix3f R = (scale * T.linear()).cast<float>();  // scale 1: exactly T's rotation
   const Eigen::Vector3f t = T.translation().cast<float>();
   moved.noalias() = R * local;
   moved.colwise() += t;

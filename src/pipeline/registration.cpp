@@ -60,9 +60,9 @@ Registration::Registration(const Pipeline& pipeline, Needs needs, const Referenc
 }
 
 // Stage 2 (Table II, data association): the reading moved by T, its kNN (the start's on the first iteration).
-bool Registration::match(const Eigen::Isometry3d& T, int iteration) {
+bool Registration::match(const Eigen::Isometry3d& T, int iteration, double scale) {
   const auto t0 = Clock::now();
-  move_points(T, local_, moved_);
+  move_points(T, local_, moved_, scale);
   if (iteration > 0) {
     knn_.update(moved_);
     r_.knn_searches += knn_.searched();

@@ -30,7 +30,7 @@ class Registration {
   Registration(const Pipeline& pipeline, Needs needs, const Reference& ref, const PreparedStart& start,
                TrackedKnn knn, const Eigen::Isometry3d& T0, Result& r);
 
-  bool match(const Eigen::Isometry3d& T, int iteration);
+  bool match(const Eigen::Isometry3d& T, int iteration, double scale = 1);  // the reading moved by T (scale p)
   bool weigh(int iteration);
   bool minimize(MinimizerResult& step);
   Verdict check(const Eigen::Isometry3d& previous, Eigen::Isometry3d& T);

@@ -39,20 +39,24 @@ Eigen::Isometry3d read_transform(const std::string& path) {
   return T;
 }
 
-std::string format_transform(const Eigen::Isometry3d& T) {
+std::string format_transform(const Eigen::Matrix4d& M) {
   std::string out;
   char buf[160];
   for (int r = 0; r < 4; ++r) {
-    std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g %.9g\n", T(r, 0), T(r, 1), T(r, 2), T(r, 3));
+    std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g %.9g\n", M(r, 0), M(r, 1), M(r, 2), M(r, 3));
     out += buf;
   }
   return out;
 }
 
-void write_transform(const std::string& path, const Eigen::Isometry3d& T) {
+std::string format_transform(const Eigen::Isometry3d& T) { return format_transform(T.matrix()); }
+
+void write_transform(const std::string& path, const Eigen::Matrix4d& M) {
   std::ofstream out(path);
-  out << format_transform(T);
+  out << format_transform(M);
   if (!out) throw FileError(path, "", "cannot write");
 }
+
+void write_transform(const std::string& path, const Eigen::Isometry3d& T) { write_transform(path, T.matrix()); }
 
 }  // namespace robicp

@@ -1,6 +1,7 @@
 #pragma once
-// Stage 4: error minimizers solve for the rigid motion that minimizes sum w e^2 (paper Eq. 3).
+// Stage 4: error minimizers solve for the motion that minimizes sum w e^2 (paper Eq. 3).
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,8 @@
 #include "robicp/registry.hpp"
 
 namespace robicp {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 // The valid matches of one iteration, as views (nothing copied).
 struct MatchedPairs {
@@ -19,8 +22,13 @@ struct MatchedPairs {
   const Eigen::ArrayXf& weights;          // w_m >= 0
 };
 
+// The step p -> delta * (scale * p), applied to the pairs' reading points. Rigid minimizers leave scale at exactly 1.
 struct MinimizerResult {
   Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();  // apply as T <- delta * T
+  double scale = 1;                                         // uniform scale (PointToPointSimilarityErrorMinimizer)
+  // Covariance of the step's estimate (the *WithCov minimizers), in the pairs' frame: of the left perturbation
+  // xi = (rx, ry, rz [rad], tx, ty, tz [m]), true step = exp(xi) * step, rotation about the frame's origin.
+  std::optional<Matrix6d> covariance;
   bool degenerate = false;  // some direction is unobservable (plane, corridor, too few pairs)
   std::string degeneracy;   // which, in words
 };
@@ -33,7 +41,8 @@ class ErrorMinimizer {
   virtual MinimizerResult solve(const MatchedPairs& pairs) const = 0;
 };
 
-// Adds PointToPointErrorMinimizer, PointToPlaneErrorMinimizer to the registry.
+// Adds PointToPoint, PointToPlane, Identity, PointToPointSimilarity, PointToPointWithCov and
+// PointToPlaneWithCov (libpointmatcher's names, with "ErrorMinimizer" appended) to the registry.
 void register_error_minimizers(Registry<ErrorMinimizer>& registry);
 
 }  // namespace robicp

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,8 +42,15 @@ struct StageTimes {
   double total = 0;
 };
 
+// The registration maps a reading point p to transform * (scale * p). Only a similarity minimizer
+// (PointToPointSimilarityErrorMinimizer) makes scale differ from 1; transform is always rigid.
 struct Result {
-  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();  // reading -> reference
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();  // reading -> reference (the rigid part)
+  double scale = 1;                                             // uniform scale, applied before transform
+  // Covariance of the estimate (the *WithCov minimizers, from their last step; else empty), 6x6 in the order
+  // (rx, ry, rz [rad], tx, ty, tz [m]) of the left perturbation xi: true transform = exp(xi) * transform, in
+  // the reference frame, rotating about its origin.
+  std::optional<Matrix6d> covariance;
   Status status = Status::Failed;
   int iterations = 0;
   int refined_at = 0;       // iterations done when coarse-to-fine filters switched to fine (0: never)
@@ -53,6 +61,7 @@ struct Result {
   Index knn_searches = 0;   // kd-tree searches (the rest of the kNN queries were answered by tracking)
   StageTimes times;
   bool ok() const { return status != Status::Failed; }
+  Eigen::Matrix4d matrix() const;  // the full map [scale R | t] as a homogeneous 4x4
 };
 
 // A filtered reference with its kd-tree: built once, shared by any number of registrations (and threads).

@@ -9,5 +9,8 @@ namespace robicp {
 Eigen::Isometry3d read_transform(const std::string& path);
 void write_transform(const std::string& path, const Eigen::Isometry3d& T);
 std::string format_transform(const Eigen::Isometry3d& T);
+// Any 4x4, e.g. a similarity [s R | t] (Result::matrix); same format.
+void write_transform(const std::string& path, const Eigen::Matrix4d& M);
+std::string format_transform(const Eigen::Matrix4d& M);
 
 }  // namespace robicp
