@@ -64,6 +64,11 @@ transformationCheckers:
                         "<test>");
 }
 
+// The covariance the loop asks for: of the step solve() gives on these pairs.
+std::optional<Matrix6d> covariance_of(const ErrorMinimizer& m, const MatchedPairs& pairs) {
+  return m.covariance(pairs, m.solve(pairs));
+}
+
 void expect_symmetric_psd(const Matrix6d& C) {
   EXPECT_EQ((C - C.transpose()).cwiseAbs().maxCoeff(), 0.0);
   const Eigen::SelfAdjointEigenSolver<Matrix6d> es(C);
@@ -80,7 +85,7 @@ TEST(IdentityMinimizer, StepIsTheIdentityAndTheRegistrationStaysAtTheStart) {
   const MinimizerResult step = IdentityErrorMinimizer().solve(pairs.view());
   EXPECT_TRUE(step.delta.matrix().isIdentity(0));
   EXPECT_EQ(step.scale, 1.0);
-  EXPECT_FALSE(step.covariance);
+  EXPECT_FALSE(IdentityErrorMinimizer().covariance(pairs.view(), step));
 
   const Icp icp(pipeline("IdentityErrorMinimizer"));
   const Eigen::Isometry3d start = make_T({0, 0, 1}, 0.1, {0.3, -0.2, 0.1});
@@ -232,11 +237,11 @@ TEST(Covariance, PointToPointMatchesItsClosedFormOnSixAxisPoints) {
   c.points << a, -a, 0, 0, 0, 0, 0, 0, a, -a, 0, 0, 0, 0, 0, 0, a, -a;
   const Pairs pairs(c);
   const double sigma = 0.05;
-  const MinimizerResult r = PointToPointWithCovErrorMinimizer(1e-3, sigma).solve(pairs.view());
-  ASSERT_TRUE(r.covariance);
+  const std::optional<Matrix6d> C = covariance_of(PointToPointWithCovErrorMinimizer(1e-3, sigma), pairs.view());
+  ASSERT_TRUE(C);
   Matrix6d expected = Matrix6d::Zero();
   expected.diagonal().tail<3>().setConstant(sigma * sigma / 9);
-  EXPECT_LT((*r.covariance - expected).cwiseAbs().maxCoeff(), 1e-15) << *r.covariance;
+  EXPECT_LT((*C - expected).cwiseAbs().maxCoeff(), 1e-15) << *C;
 }
 
 // Empirical covariance of the step over noisy draws of the ranges of both clouds (Censi's noise model).
@@ -262,13 +267,13 @@ Matrix6d monte_carlo(const ErrorMinimizer& m, const PointCloud& room, double sig
 // The predicted covariance at the exact pairs against the spread of the estimates from noisy ranges.
 void expect_matches_monte_carlo(const ErrorMinimizer& m, const PointCloud& room, double sigma) {
   const Pairs exact(room);
-  const MinimizerResult r = m.solve(exact.view());
-  ASSERT_TRUE(r.covariance) << m.name();
-  expect_symmetric_psd(*r.covariance);
+  const std::optional<Matrix6d> C = covariance_of(m, exact.view());
+  ASSERT_TRUE(C) << m.name();
+  expect_symmetric_psd(*C);
   const Matrix6d empirical = monte_carlo(m, room, sigma, 400);
   for (int k = 0; k < 6; ++k)  // 400 draws: a variance is within about 3 x 7 % of its true value
-    EXPECT_NEAR(empirical(k, k) / (*r.covariance)(k, k), 1.0, 0.25) << m.name() << " DoF " << k;
-  EXPECT_NEAR(empirical.trace() / r.covariance->trace(), 1.0, 0.15) << m.name();
+    EXPECT_NEAR(empirical(k, k) / (*C)(k, k), 1.0, 0.25) << m.name() << " DoF " << k;
+  EXPECT_NEAR(empirical.trace() / C->trace(), 1.0, 0.15) << m.name();
 }
 
 TEST(Covariance, PointToPlaneMatchesTheSpreadOfNoisyEstimates) {
@@ -287,11 +292,12 @@ TEST(Covariance, ShrinksWithMorePairsAndLessNoise) {
   for (const bool plane : {true, false}) {
     auto cov = [plane](int n, double sigma) {
       const Pairs pairs(make_room(n, 13));
-      const MinimizerResult r = plane ? PointToPlaneWithCovErrorMinimizer(false, false, 1e-3, sigma).solve(pairs.view())
-                                      : PointToPointWithCovErrorMinimizer(1e-3, sigma).solve(pairs.view());
-      EXPECT_TRUE(r.covariance);
-      expect_symmetric_psd(*r.covariance);
-      return *r.covariance;
+      const std::optional<Matrix6d> C =
+          plane ? covariance_of(PointToPlaneWithCovErrorMinimizer(false, false, 1e-3, sigma), pairs.view())
+                : covariance_of(PointToPointWithCovErrorMinimizer(1e-3, sigma), pairs.view());
+      EXPECT_TRUE(C);
+      expect_symmetric_psd(*C);
+      return *C;
     };
     const Matrix6d few = cov(500, 0.01), many = cov(5000, 0.01), quiet = cov(500, 0.005);
     EXPECT_LT(many.trace(), 0.2 * few.trace()) << plane;  // about 1/10 for 10x the pairs
@@ -301,16 +307,16 @@ TEST(Covariance, ShrinksWithMorePairsAndLessNoise) {
 
 TEST(Covariance, Force4DOFHasNoRollOrPitchVarianceAndADegenerateSceneHasNone) {
   const Pairs pairs(make_room(2000, 14));
-  const MinimizerResult r = PointToPlaneWithCovErrorMinimizer(false, true, 1e-3, 0.01).solve(pairs.view());
-  ASSERT_TRUE(r.covariance);
-  EXPECT_EQ(r.covariance->topRows<2>().cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ(r.covariance->leftCols<2>().cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_GT((r.covariance->bottomRightCorner<4, 4>().determinant()), 0);
+  const std::optional<Matrix6d> C = covariance_of(PointToPlaneWithCovErrorMinimizer(false, true, 1e-3, 0.01), pairs.view());
+  ASSERT_TRUE(C);
+  EXPECT_EQ(C->topRows<2>().cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(C->leftCols<2>().cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT((C->bottomRightCorner<4, 4>().determinant()), 0);
 
   PointCloud plane = make_room(500, 15);
   plane.points.row(2).setZero();
   plane.normals.colwise() = Eigen::Vector3f::UnitZ();  // sliding along the floor is unobservable
-  EXPECT_FALSE(PointToPlaneWithCovErrorMinimizer(false, false, 1e-3, 0.01).solve(Pairs(plane).view()).covariance);
+  EXPECT_FALSE(covariance_of(PointToPlaneWithCovErrorMinimizer(false, false, 1e-3, 0.01), Pairs(plane).view()));
 }
 
 // The registration's covariance is in the reference frame: moving both clouds by D conjugates the answer

@@ -84,12 +84,13 @@ std::optional<Matrix6d> point_to_plane_covariance(const MatchedPairs& pairs, con
     if (planar) n.z() = 0;
     const Eigen::Vector3d Rd = R * direction(x.p);
     const double e = n.dot(x.moved - x.q);
-    Vector6 g, c, c_ref;
-    g << x.moved.cross(n), n;                          // de/dx
+    Vector6 g, c;
+    g << x.moved.cross(n), n;                                        // de/dx
     c << n.dot(Rd) * g.head<3>() + e * Rd.cross(n), n.dot(Rd) * n;  // d(e de/dx)/dr, reading range
-    c_ref = -n.dot(direction(x.q)) * g;                // the same for the reference range
-    s.H.noalias() += x.w * g * g.transpose();
-    s.M.noalias() += (x.w * x.w) * (c * c.transpose() + c_ref * c_ref.transpose());
+    const double c_ref = n.dot(direction(x.q));  // the reference range's term is -c_ref g
+    const Matrix6d gg = g * g.transpose();
+    s.H.noalias() += x.w * gg;
+    s.M.noalias() += (x.w * x.w) * (c * c.transpose() + (c_ref * c_ref) * gg);
   }
   return sandwich(s, free, sigma);
 }

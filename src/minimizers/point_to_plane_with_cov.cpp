@@ -21,11 +21,11 @@ std::unique_ptr<ErrorMinimizer> PointToPlaneWithCovErrorMinimizer::create(const 
                                                              p.get_double("sensorStdDev"));
 }
 
-MinimizerResult PointToPlaneWithCovErrorMinimizer::solve(const MatchedPairs& pairs) const {
-  MinimizerResult r = plane_.solve(pairs);  // throws without normals
+std::optional<Matrix6d> PointToPlaneWithCovErrorMinimizer::covariance(const MatchedPairs& pairs,
+                                                                      const MinimizerResult& step) const {
+  if (!pairs.reference_normals) return std::nullopt;
   const FreeDofs free = force2D_ ? FreeDofs::XYYaw : force4DOF_ ? FreeDofs::XYZYaw : FreeDofs::All;
-  r.covariance = point_to_plane_covariance(pairs, r.delta, force2D_, free, std_dev_);
-  return r;
+  return point_to_plane_covariance(pairs, step.delta, force2D_, free, std_dev_);
 }
 
 }  // namespace robicp

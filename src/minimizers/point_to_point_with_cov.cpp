@@ -18,10 +18,9 @@ std::unique_ptr<ErrorMinimizer> PointToPointWithCovErrorMinimizer::create(const 
                                                              p.get_double("sensorStdDev"));
 }
 
-MinimizerResult PointToPointWithCovErrorMinimizer::solve(const MatchedPairs& pairs) const {
-  MinimizerResult r = rigid_.solve(pairs);
-  r.covariance = point_to_point_covariance(pairs, r.delta, std_dev_);
-  return r;
+std::optional<Matrix6d> PointToPointWithCovErrorMinimizer::covariance(const MatchedPairs& pairs,
+                                                                      const MinimizerResult& step) const {
+  return point_to_point_covariance(pairs, step.delta, std_dev_);
 }
 
 }  // namespace robicp

@@ -188,17 +188,16 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
   }
   Eigen::Isometry3d T = centred(initial, ref);
   double scale = 1;
+  MinimizerResult step;  // the last one
   Registration reg(pipeline_, {needs_point_to_plane_, needs_match_statistics_}, ref, own ? *own : *start,
                    own ? std::move(own->knn) : start->knn, T, r);  // a shared start is copied, an own one taken
   for (int it = 0;; ++it) {
     if (!reg.match(T, it, scale)) break;  // stage 2: the pairs m of Eq. 3, kNN within maxDist
     if (!reg.weigh(it)) break;       // stage 3: w(e_m) of Table I, e = |Tp - q| / s (Eq. 2, Sec. III-C)
-    MinimizerResult step;
     if (!reg.minimize(step)) break;  // stage 4: the weighted least squares of Eq. 3
     const Eigen::Isometry3d previous = T;
     const double previous_scale = scale;
     compose(step, T, scale);
-    r.covariance = step.covariance;
     r.iterations = it + 1;
     const bool finite = T.matrix().allFinite();
     const Verdict v = reg.check(previous, T);  // transformation checking (Table II), on the rigid part
@@ -211,9 +210,12 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     stop(v, r);
     break;
   }
+  if (r.ok() && r.iterations > 0) {  // the pairs are still the last step's
+    const std::optional<Matrix6d> c = reg.covariance(step);
+    if (c) r.covariance = uncentred(*c, ref);
+  }
   r.transform = uncentred(T, scale, ref);
   r.scale = scale;
-  if (r.covariance) r.covariance = uncentred(*r.covariance, ref);
   r.times.total = since(t_start);
   return r;
 }

@@ -154,6 +154,14 @@ bool Registration::minimize(MinimizerResult& step) {
   return true;
 }
 
+std::optional<Matrix6d> Registration::covariance(const MinimizerResult& step) {
+  const auto t0 = Clock::now();
+  const MatchedPairs pairs{moved_, ref_.cloud.points, normals_, reading_ids_, reference_ids_, weights_};
+  std::optional<Matrix6d> c = pipeline_.minimizer->covariance(pairs, step);
+  r_.times.minimization += since(t0);
+  return c;
+}
+
 // Transformation checking (Table II): every checker on the step previous -> T. A non-finite T fails the
 // registration whatever they say, and is undone.
 Verdict Registration::check(const Eigen::Isometry3d& previous, Eigen::Isometry3d& T) {

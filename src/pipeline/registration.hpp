@@ -33,6 +33,8 @@ class Registration {
   bool match(const Eigen::Isometry3d& T, int iteration, double scale = 1);  // the reading moved by T (scale p)
   bool weigh(int iteration);
   bool minimize(MinimizerResult& step);
+  // The minimizer's covariance of `step`, the last minimize's answer, from that iteration's pairs.
+  std::optional<Matrix6d> covariance(const MinimizerResult& step);
   Verdict check(const Eigen::Isometry3d& previous, Eigen::Isometry3d& T);
   bool refine();
 

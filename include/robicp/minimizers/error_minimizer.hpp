@@ -26,9 +26,6 @@ struct MatchedPairs {
 struct MinimizerResult {
   Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();  // apply as T <- delta * T
   double scale = 1;                                         // uniform scale (PointToPointSimilarityErrorMinimizer)
-  // Covariance of the step's estimate (the *WithCov minimizers), in the pairs' frame: of the left perturbation
-  // xi = (rx, ry, rz [rad], tx, ty, tz [m]), true step = exp(xi) * step, rotation about the frame's origin.
-  std::optional<Matrix6d> covariance;
   bool degenerate = false;  // some direction is unobservable (plane, corridor, too few pairs)
   std::string degeneracy;   // which, in words
 };
@@ -39,6 +36,12 @@ class ErrorMinimizer {
   virtual std::string name() const = 0;
   virtual bool needs_reference_normals() const { return false; }
   virtual MinimizerResult solve(const MatchedPairs& pairs) const = 0;
+  // The covariance of `step` (solve's answer on these pairs) as an estimate, or none: only the *WithCov
+  // minimizers give one. In the pairs' frame, of the left perturbation xi = (rx, ry, rz [rad], tx, ty, tz [m]):
+  // true step = exp(xi) * step, rotating about the frame's origin. The ICP loop asks once, for its last step.
+  virtual std::optional<Matrix6d> covariance(const MatchedPairs& /*pairs*/, const MinimizerResult& /*step*/) const {
+    return std::nullopt;
+  }
 };
 
 // Adds PointToPoint, PointToPlane, Identity, PointToPointSimilarity, PointToPointWithCov and

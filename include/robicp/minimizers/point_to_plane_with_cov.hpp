@@ -15,9 +15,10 @@ class PointToPlaneWithCovErrorMinimizer : public ErrorMinimizer {
 
   std::string name() const override { return "PointToPlaneWithCovErrorMinimizer"; }
   bool needs_reference_normals() const override { return true; }
-  // PointToPlaneErrorMinimizer's step, plus MinimizerResult::covariance over the solved DoFs (force2D: rz, tx,
-  // ty; force4DOF: rz, tx, ty, tz; the others have zero variance). Empty when the Hessian is singular there.
-  MinimizerResult solve(const MatchedPairs& pairs) const override;
+  MinimizerResult solve(const MatchedPairs& pairs) const override { return plane_.solve(pairs); }
+  // Over the solved DoFs (force2D: rz, tx, ty; force4DOF: rz, tx, ty, tz; the others have zero variance).
+  // Empty when the Hessian is singular there.
+  std::optional<Matrix6d> covariance(const MatchedPairs& pairs, const MinimizerResult& step) const override;
 
  private:
   PointToPlaneErrorMinimizer plane_;

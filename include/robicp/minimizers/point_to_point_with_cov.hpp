@@ -14,9 +14,9 @@ class PointToPointWithCovErrorMinimizer : public ErrorMinimizer {
   static std::unique_ptr<ErrorMinimizer> create(const Params& params);
 
   std::string name() const override { return "PointToPointWithCovErrorMinimizer"; }
-  // PointToPointErrorMinimizer's step, plus MinimizerResult::covariance (empty when its Hessian is singular:
-  // fewer than 3 pairs, all points on one line through the frame's origin...).
-  MinimizerResult solve(const MatchedPairs& pairs) const override;
+  MinimizerResult solve(const MatchedPairs& pairs) const override { return rigid_.solve(pairs); }
+  // Empty when the Hessian is singular (fewer than 3 pairs, all points on one line through the origin...).
+  std::optional<Matrix6d> covariance(const MatchedPairs& pairs, const MinimizerResult& step) const override;
 
  private:
   PointToPointErrorMinimizer rigid_;
