@@ -5,8 +5,12 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <numeric>
+#include <sstream>
 
+#include "robicp/io/io.hpp"
 #include "robicp/minimizers/identity.hpp"
 #include "robicp/minimizers/point_to_plane_with_cov.hpp"
 #include "robicp/minimizers/point_to_point_similarity.hpp"
@@ -338,6 +342,50 @@ TEST(Covariance, RegistrationReportsItInTheReferenceFrame) {
   const Matrix6d expected = A * *near.covariance * A.transpose();
   EXPECT_LT((*far.covariance - expected).cwiseAbs().maxCoeff(), 1e-3 * expected.cwiseAbs().maxCoeff());
   expect_symmetric_psd(*far.covariance);
+}
+
+// ---------------------------------------------------------------- robicp register
+
+// `robicp ARGS`: exit status and everything it printed.
+std::pair<int, std::string> robicp_cli(const std::string& args) {
+  const std::string log = test::fresh_path("cli.txt");
+  const int rc = std::system((std::string(ROBICP_CLI) + " " + args + " > " + log + " 2>&1").c_str());
+  std::stringstream text;
+  text << std::ifstream(log).rdbuf();
+  return {rc, text.str()};
+}
+
+std::string write_config(const std::string& name, const std::string& minimizer) {
+  const std::string path = test::fresh_path(name);
+  std::ofstream(path) << "matcher: {KDTreeMatcher: {knn: 1}}\nerrorMinimizer: " << minimizer
+                      << "\ntransformationCheckers:\n  - CounterTransformationChecker: {maxIterationCount: 200}\n"
+                         "  - DifferentialTransformationChecker: {minDiffRotErr: 1.0e-9, minDiffTransErr: 1.0e-9}\n";
+  return path;
+}
+
+TEST(RegisterCommand, PrintsAndWritesTheFull4x4AndTheScale) {
+  PointCloud reference = make_room(8000, 17), reading = reference;
+  const Eigen::Matrix4d truth = similarity_matrix(make_T({0, 0, 1}, 0.05, {0.1, -0.1, 0.05}), 1.3);
+  const Eigen::Matrix4d to_reading = truth.inverse();
+  reading.points = (to_reading.topLeftCorner<3, 3>().cast<float>() * reference.points).colwise() +
+                   to_reading.topRightCorner<3, 1>().cast<float>();
+  const std::string ref = test::fresh_path("ref.xyz"), rd = test::fresh_path("rd.xyz"), out = test::fresh_path("T.txt");
+  write_cloud(ref, reference);
+  write_cloud(rd, reading);
+  const auto [rc, text] = robicp_cli("register -c " + write_config("sim.yaml", "PointToPointSimilarityErrorMinimizer") +
+                                     " -r " + ref + " -p " + rd + " -o " + out);
+  ASSERT_EQ(rc, 0) << text;
+  EXPECT_NE(text.find("scale: 1.3"), std::string::npos) << text;
+  std::ifstream in(out);
+  Eigen::Matrix4d written;
+  for (int k = 0; k < 16; ++k) in >> written(k / 4, k % 4);
+  EXPECT_LT((written - truth).cwiseAbs().maxCoeff(), 1e-3) << written;
+
+  const auto [rc2, text2] = robicp_cli("register -c " + write_config("cov.yaml", "PointToPointWithCovErrorMinimizer") +
+                                       " -r " + ref + " -p " + ref);
+  ASSERT_EQ(rc2, 0) << text2;
+  EXPECT_NE(text2.find("covariance (rx ry rz [rad], tx ty tz [m]"), std::string::npos) << text2;
+  EXPECT_EQ(text2.find("scale:"), std::string::npos) << text2;  // rigid: no scale line
 }
 
 // ---------------------------------------------------------------- registry
