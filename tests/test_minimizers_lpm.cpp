@@ -210,7 +210,7 @@ TEST(Force4DOF, IgnoresRollAndPitch) {
   const Eigen::Isometry3d start = make_T({0, 1, 0}, 0.02, {0, 0, 0});  // a prior pitch: must be kept
   const Result r = Icp(pipeline("{PointToPlaneErrorMinimizer: {force4DOF: 1}}"))(reading, reference, start);
   ASSERT_TRUE(r.ok()) << r.message;
-  const Eigen::Matrix3d steps = r.transform.linear() * start.linear().transpose();  // what the loop added
+  const Eigen::Matrix3d steps = r.transform.linear() * start.linear().transpose();        // what the loop added
   EXPECT_LT((steps * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(), 1e-9);  // pure yaw
   EXPECT_LT(std::fabs(Eigen::AngleAxisd(steps).angle() - 0.1), 0.02);
 }
@@ -311,7 +311,8 @@ TEST(Covariance, ShrinksWithMorePairsAndLessNoise) {
 
 TEST(Covariance, Force4DOFHasNoRollOrPitchVarianceAndADegenerateSceneHasNone) {
   const Pairs pairs(make_room(2000, 14));
-  const std::optional<Matrix6d> C = covariance_of(PointToPlaneWithCovErrorMinimizer(false, true, 1e-3, 0.01), pairs.view());
+  const std::optional<Matrix6d> C =
+      covariance_of(PointToPlaneWithCovErrorMinimizer(false, true, 1e-3, 0.01), pairs.view());
   ASSERT_TRUE(C);
   EXPECT_EQ(C->topRows<2>().cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(C->leftCols<2>().cwiseAbs().maxCoeff(), 0.0);

@@ -73,8 +73,8 @@ ModuleSpec with_covariance(ModuleSpec base, const std::string& name) {
   return base;
 }
 
-std::optional<Matrix6d> point_to_plane_covariance(const MatchedPairs& pairs, const Eigen::Isometry3d& step,
-                                                  bool planar, FreeDofs free, double sigma) {
+std::optional<Matrix6d> point_to_plane_covariance(const MatchedPairs& pairs, const Eigen::Isometry3d& step, bool planar,
+                                                  FreeDofs free, double sigma) {
   Sums s;
   const Eigen::Matrix3d& R = step.linear();
   for (size_t m = 0; m < pairs.reading_ids.size(); ++m) {
@@ -85,9 +85,9 @@ std::optional<Matrix6d> point_to_plane_covariance(const MatchedPairs& pairs, con
     const Eigen::Vector3d Rd = R * direction(x.p);
     const double e = n.dot(x.moved - x.q);
     Vector6 g, c;
-    g << x.moved.cross(n), n;                                        // de/dx
+    g << x.moved.cross(n), n;                                       // de/dx
     c << n.dot(Rd) * g.head<3>() + e * Rd.cross(n), n.dot(Rd) * n;  // d(e de/dx)/dr, reading range
-    const double c_ref = n.dot(direction(x.q));  // the reference range's term is -c_ref g
+    const double c_ref = n.dot(direction(x.q));                     // the reference range's term is -c_ref g
     const Matrix6d gg = g * g.transpose();
     s.H.noalias() += x.w * gg;
     s.M.noalias() += (x.w * x.w) * (c * c.transpose() + (c_ref * c_ref) * gg);

@@ -16,8 +16,8 @@ ModuleSpec with_covariance(ModuleSpec base, const std::string& name);
 // Point-to-plane residual e = n . (step p - q). x = (rx, ry, rz, tx, ty, tz) of the left perturbation
 // exp(x) * step; only the `free` DoFs vary (the others have zero variance). `planar`: normals' z taken as 0
 // (force2D). Empty if the Hessian is singular over the free DoFs (no positive weight, an unobservable direction).
-std::optional<Matrix6d> point_to_plane_covariance(const MatchedPairs& pairs, const Eigen::Isometry3d& step,
-                                                  bool planar, FreeDofs free, double sigma);
+std::optional<Matrix6d> point_to_plane_covariance(const MatchedPairs& pairs, const Eigen::Isometry3d& step, bool planar,
+                                                  FreeDofs free, double sigma);
 
 // Point-to-point residual e = step p - q, its three coordinates as three residuals; same x and conventions.
 std::optional<Matrix6d> point_to_point_covariance(const MatchedPairs& pairs, const Eigen::Isometry3d& step,

@@ -6,9 +6,10 @@
 namespace robicp {
 
 PointToPlaneWithCovErrorMinimizer::PointToPlaneWithCovErrorMinimizer(bool force2D, bool force4DOF,
-                                                                     double degeneracy_threshold,
-                                                                     double sensor_std_dev)
-    : plane_(force2D, force4DOF, degeneracy_threshold), force2D_(force2D), force4DOF_(force4DOF),
+                                                                     double degeneracy_threshold, double sensor_std_dev)
+    : plane_(force2D, force4DOF, degeneracy_threshold),
+      force2D_(force2D),
+      force4DOF_(force4DOF),
       std_dev_(sensor_std_dev) {}
 
 ModuleSpec PointToPlaneWithCovErrorMinimizer::spec() {

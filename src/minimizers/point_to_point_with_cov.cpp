@@ -5,8 +5,7 @@
 
 namespace robicp {
 
-PointToPointWithCovErrorMinimizer::PointToPointWithCovErrorMinimizer(double degeneracy_threshold,
-                                                                     double sensor_std_dev)
+PointToPointWithCovErrorMinimizer::PointToPointWithCovErrorMinimizer(double degeneracy_threshold, double sensor_std_dev)
     : rigid_(degeneracy_threshold), std_dev_(sensor_std_dev) {}
 
 ModuleSpec PointToPointWithCovErrorMinimizer::spec() {

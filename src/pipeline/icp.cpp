@@ -193,8 +193,8 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
                    own ? std::move(own->knn) : start->knn, T, r);  // a shared start is copied, an own one taken
   for (int it = 0;; ++it) {
     if (!reg.match(T, it, scale)) break;  // stage 2: the pairs m of Eq. 3, kNN within maxDist
-    if (!reg.weigh(it)) break;       // stage 3: w(e_m) of Table I, e = |Tp - q| / s (Eq. 2, Sec. III-C)
-    if (!reg.minimize(step)) break;  // stage 4: the weighted least squares of Eq. 3
+    if (!reg.weigh(it)) break;            // stage 3: w(e_m) of Table I, e = |Tp - q| / s (Eq. 2, Sec. III-C)
+    if (!reg.minimize(step)) break;       // stage 4: the weighted least squares of Eq. 3
     const Eigen::Isometry3d previous = T;
     const double previous_scale = scale;
     compose(step, T, scale);
