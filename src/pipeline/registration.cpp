@@ -83,9 +83,9 @@ void Registration::view_matches(const PointCloud& reading, const std::vector<Ind
 }
 
 // Stage 2 (Table II, data association): the reading moved by T, its kNN (the start's on the first iteration).
-bool Registration::match(const Eigen::Isometry3d& T, int iteration) {
+bool Registration::match(const Eigen::Isometry3d& T, int iteration, double scale) {
   const auto t0 = Clock::now();
-  move_points(T, local_, moved_);
+  move_points(T, local_, moved_, scale);
   if (local_normals_.cols() > 0) moved_normals_.noalias() = T.linear().cast<float>() * local_normals_;
   if (iteration > 0) {
     knn_.update(moved_);
@@ -186,6 +186,14 @@ bool Registration::minimize(MinimizerResult& step) {
     r_.message = step.degeneracy;
   }
   return true;
+}
+
+std::optional<Matrix6d> Registration::covariance(const MinimizerResult& step) {
+  const auto t0 = Clock::now();
+  const MatchedPairs pairs{moved_, ref_.cloud.points, normals_, reading_ids_, reference_ids_, weights_};
+  std::optional<Matrix6d> c = pipeline_.minimizer->covariance(pairs, step);
+  r_.times.minimization += since(t0);
+  return c;
 }
 
 // Transformation checking (Table II): every checker on the step previous -> T. A non-finite T fails the
