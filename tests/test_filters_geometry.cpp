@@ -147,13 +147,13 @@ TEST(Sphericality, MissingOrMisshapenEigenvaluesNameTheDescriptorAndItsMaker) {
 
 TEST(BoxSplit, BoxesHoldAtMostKnnPointsAndCoverTheCloudOnce) {
   const PointCloud c = blob(1000, 4);
-  std::vector<int> ids;
+  std::vector<BoxItem> items = box_items(c.points, false);
   std::vector<int> seen(1000, 0);
   int boxes = 0;
-  split_boxes(c.points, ids, 7, [&](int first, int last) {
+  split_boxes(items, 7, [&](int first, int last) {
     EXPECT_LE(last - first, 7);
     EXPECT_GE(last - first, 4);  // halves of a box above 7 points hold at least 4
-    for (int j = first; j < last; ++j) ++seen[static_cast<size_t>(ids[static_cast<size_t>(j)])];
+    for (int j = first; j < last; ++j) ++seen[static_cast<size_t>(items[static_cast<size_t>(j)].id)];
     ++boxes;
   });
   EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));

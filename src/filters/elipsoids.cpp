@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "box_split.hpp"
-#include "scatter.hpp"
+#include "pca.hpp"
 
 namespace robicp {
 
@@ -42,26 +42,27 @@ struct Surfels {
     }
   }
 
-  // Point k takes the descriptors of its box, the points box[0, count).
-  void write(const ElipsoidsOptions& o, Index k, const Scatter& s, const Matrix3Xf& pts, const int* box) {
-    if (o.keep_normals) normals.col(k) = s.normal();
-    if (o.keep_densities) densities(0, k) = s.density();
+  // Point k takes the descriptors of its box, the points box[0, n) of mean `mean` and scatter s.
+  void write(const ElipsoidsOptions& o, Index k, const Pca& s, const Eigen::Vector3f& mean, const BoxItem* box,
+             int n) {
+    if (o.keep_normals) normals.col(k) = s.vectors.col(0);
+    if (o.keep_densities) densities(0, k) = sphere_density(n, s.radius);
     if (o.keep_eigen_values) eig_values.col(k) = s.values;
     if (o.keep_eigen_vectors) eig_vectors.col(k) = flat(s.vectors);
-    if (o.keep_covariances) covariance.col(k) = flat(s.matrix);
-    if (o.keep_weights) weights(0, k) = static_cast<float>(s.count);
-    if (o.keep_means) means.col(k) = s.mean;
+    if (o.keep_covariances) covariance.col(k) = flat(s.cov);
+    if (o.keep_weights) weights(0, k) = static_cast<float>(n);
+    if (o.keep_means) means.col(k) = mean;
     if (o.keep_shapes) shapes.col(k) = shapes_of(s.values);
     if (!o.keep_indices) return;
     constexpr float nan = std::numeric_limits<float>::quiet_NaN();
     for (int j = 0; j < o.knn; ++j) {  // a box of fewer than knn points: id -1, coordinates NaN
-      const bool in = j < s.count;
-      ids(j, k) = in ? static_cast<float>(box[j]) : -1.f;
-      xs(j, k) = in ? pts(0, box[j]) : nan;
-      ys(j, k) = in ? pts(1, box[j]) : nan;
-      zs(j, k) = in ? pts(2, box[j]) : nan;
+      const bool in = j < n;
+      ids(j, k) = in ? static_cast<float>(box[j].id) : -1.f;
+      xs(j, k) = in ? box[j].p.x() : nan;
+      ys(j, k) = in ? box[j].p.y() : nan;
+      zs(j, k) = in ? box[j].p.z() : nan;
     }
-    nn(0, k) = static_cast<float>(s.count);
+    nn(0, k) = static_cast<float>(n);
   }
 
   void store(const ElipsoidsOptions& o, const std::vector<Index>& keep, PointCloud& cloud) const {
@@ -82,16 +83,16 @@ struct Surfels {
 
 // Column `to` of m becomes the mean of its columns box[0, n) (samplingMethod 1 with averageExistingDescriptors).
 template <class M>
-void average_into(M& m, Index to, const int* box, int n) {
+void average_into(M& m, Index to, const BoxItem* box, int n) {
   if (m.cols() == 0) return;
   Eigen::VectorXf sum = Eigen::VectorXf::Zero(m.rows());
-  for (int j = 0; j < n; ++j) sum += m.col(box[j]);
+  for (int j = 0; j < n; ++j) sum += m.col(box[j].id);
   m.col(to) = sum / static_cast<float>(n);
 }
 
-float largest_extent(const Matrix3Xf& pts, const int* box, int n) {
-  Eigen::Vector3f lo = pts.col(box[0]), hi = lo;
-  for (int j = 1; j < n; ++j) lo = lo.cwiseMin(pts.col(box[j])), hi = hi.cwiseMax(pts.col(box[j]));
+float largest_extent(const BoxItem* box, int n) {
+  Eigen::Vector3f lo = box[0].p, hi = lo;
+  for (int j = 1; j < n; ++j) lo = lo.cwiseMin(box[j].p), hi = hi.cwiseMax(box[j].p);
   return (hi - lo).maxCoeff();
 }
 
@@ -107,25 +108,27 @@ void ElipsoidsFilter::apply(PointCloud& cloud, Rng& rng) const {
   if (n_pts == 0) return;
   Surfels out(o_, n_pts);
   std::vector<Index> keep;
-  std::vector<int> ids;
+  std::vector<BoxItem> items = box_items(cloud.points, false);
   const bool average = o_.sampling_method == 1 && o_.average_existing_descriptors;
-  split_boxes(cloud.points, ids, o_.knn, [&](int first, int last) {
-    const int* box = ids.data() + first;
+  split_boxes(items, o_.knn, [&](int first, int last) {
+    const BoxItem* box = items.data() + first;
     const int n = last - first;
     // A cloud carries no times: a box's time spread is 0, as libpointmatcher's for a cloud without times.
-    if (largest_extent(cloud.points, box, n) > o_.max_box_dim || 0.0 > o_.max_time_window) return;
-    Scatter s = scatter_of(cloud.points, box, n);
-    if (needs_eigen() && !decompose_scatter(s)) return;
+    if (largest_extent(box, n) > o_.max_box_dim || 0.0 > o_.max_time_window) return;
+    Pca s = scatter_points([box](int j) { return box[j].p; }, n, box[0].p, true);
+    if (needs_eigen()) decompose(s.cov, s);
+    if (s.degenerate) return;
+    const Eigen::Vector3f mean = box[0].p + s.mean_offset;
     if (o_.min_planarity > 0 && shapes_of(s.values)[0] < o_.min_planarity) return;
     if (o_.sampling_method == 0) {
       for (int j = 0; j < n; ++j)
-        if (rng.uniform() < o_.ratio) keep.push_back(box[j]), out.write(o_, box[j], s, cloud.points, box);
+        if (rng.uniform() < o_.ratio) keep.push_back(box[j].id), out.write(o_, box[j].id, s, mean, box, n);
       return;
     }
-    const Index k = box[0];
+    const Index k = box[0].id;
     keep.push_back(k);
-    out.centres.col(k) = s.mean;
-    out.write(o_, k, s, cloud.points, box);
+    out.centres.col(k) = mean;
+    out.write(o_, k, s, mean, box, n);
     if (!average) return;
     for (auto& [name, d] : cloud.descriptors) average_into(d, k, box, n);
     if (!o_.keep_normals && cloud.has_normals()) average_into(cloud.normals, k, box, n);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "robicp/error.hpp"
-#include "scatter.hpp"
+#include "pca.hpp"
 
 namespace robicp {
 
@@ -164,15 +164,19 @@ struct Outputs {
 static bool describe(const GestaltOptions& o, const Matrix3Xf& pts, const Eigen::Vector3f& q,
                      const std::vector<int>& nbrs, std::vector<Eigen::Vector3f>& warped, Outputs& out) {
   if (nbrs.empty()) return false;
-  Scatter s = scatter_of(pts, nbrs.data(), static_cast<int>(nbrs.size()));
+  const Eigen::Vector3f origin = pts.col(nbrs[0]);
+  Pca s = scatter_points([&](int j) { return pts.col(nbrs[static_cast<size_t>(j)]); }, static_cast<int>(nbrs.size()),
+                         origin, true);
   const bool eigen =
       o.keep_normals || o.keep_eigen_values || o.keep_eigen_vectors || o.keep_covariances || o.keep_gestalt_features;
-  if (eigen && !decompose_scatter(s)) return false;
+  if (eigen) decompose(s.cov, s);
+  if (s.degenerate) return false;  // rank < 2: no plane to describe
+  const Eigen::Vector3f mean = origin + s.mean_offset;
   const Index c = out.n;
   if (o.keep_gestalt_features) {
     const Eigen::Vector3f& l = s.values;  // ascending
     const float planarity = 2 * (l[1] - l[0]) / l.sum(), cylindricality = (l[2] - l[1]) / l.sum();
-    const Eigen::Vector3f n = s.normal();
+    const Eigen::Vector3f n = s.vectors.col(0);
     // libpointmatcher tests acos(n . up) < 10 deg, which depends on the sign the solver gives n; here |n . up|.
     if (planarity > 0.9f || std::abs(n.z()) > std::cos(10 * M_PI / 180)) return false;
     const Eigen::Vector3f x = Eigen::Vector3f(n.x(), n.y(), 0).normalized(), y(-x.y(), x.x(), 0);  // y = up x x
@@ -185,14 +189,14 @@ static bool describe(const GestaltOptions& o, const Matrix3Xf& pts, const Eigen:
     out.g_means.col(c) = g.means, out.g_vars.col(c) = g.variances;
     out.shapes.col(c) << planarity, cylindricality;
     // libpointmatcher's warpedXYZ holds leftovers of other points; here it is the neighbours' mean in that frame.
-    const Eigen::Vector3f m = s.mean - q;
+    const Eigen::Vector3f m = mean - q;
     out.warped.col(c) << x.dot(m), y.dot(m), m.z();
   }
-  out.normals.col(c) = s.normal();
-  out.means.col(c) = s.mean;
+  out.normals.col(c) = s.vectors.col(0);
+  out.means.col(c) = mean;
   out.eig_values.col(c) = s.values;
   out.eig_vectors.col(c) = flat(s.vectors);
-  out.covariance.col(c) = flat(s.matrix);
+  out.covariance.col(c) = flat(s.cov);
   ++out.n;
   return true;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// PCA of a neighbourhood (mean, covariance, eigen-decomposition, radius), shared by the normal filters
-// (SurfaceNormal: each point's k nearest; SamplingSurfaceNormal: each box of points).
+// PCA of a neighbourhood (mean, covariance, eigen-decomposition, radius), shared by the filters that describe
+// a point's neighbours (SurfaceNormal, Gestalt) or a box of points (SamplingSurfaceNormal, Elipsoids).
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,7 @@ struct Pca {
   Eigen::Vector3f values = Eigen::Vector3f::Zero();       // covariance eigenvalues, ascending
   Eigen::Matrix3f vectors = Eigen::Matrix3f::Zero();      // their eigenvectors (columns); zero if degenerate
   float radius = 0;                                       // farthest neighbour from the mean
-  Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();          // covariance (over n), unless only the density was needed
+  Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();          // covariance (see analyse_points, scatter_points)
   bool degenerate = false;                                // covariance rank < 2: no surface
 };
 
@@ -29,14 +29,20 @@ void decompose(const Eigen::Matrix3f& cov, Pca& out);
 // True where the characteristic polynomial alone proves rank >= 2 (decompose would not find it degenerate).
 bool surely_rank_two(const Eigen::Matrix3f& cov);
 
+// A 3x3 matrix as a 9-vector, column after column (libpointmatcher's eigVectors and covariance layout).
+inline Eigen::Matrix<float, 9, 1> flat(const Eigen::Matrix3f& m) {
+  return Eigen::Map<const Eigen::Matrix<float, 9, 1>>(m.data());
+}
+
 // What an analysis needs: the density's inputs only (mean and radius), the density with its rank test (decided
 // without the eigen-decomposition where surely_rank_two certifies it), or everything.
 enum class Need { kDensity, kRank, kEigen };
 
-// Mean, covariance (over n) and radius of the n points at(0) .. at(n-1), taken relative to `origin` (a point
-// among them) so float keeps its precision far from the coordinate origin. Two passes: exact centring.
+// Mean, radius and, if `with_scatter`, the scatter sum (p - mean)(p - mean)^T (unnormalised, as libpointmatcher's
+// Elipsoids and Gestalt) in out.cov, of the n points at(0) .. at(n-1), taken relative to `origin` (a point among
+// them) so float keeps its precision far from the coordinate origin. Two passes: exact centring.
 template <class PointAt>
-Pca analyse_points(PointAt at, int n, const Eigen::Vector3f& origin, Need need) {
+Pca scatter_points(PointAt at, int n, const Eigen::Vector3f& origin, bool with_scatter) {
   Pca out;
   if (n == 0) {  // only a non-finite point has no neighbour, not even itself
     out.degenerate = true;
@@ -46,21 +52,28 @@ Pca analyse_points(PointAt at, int n, const Eigen::Vector3f& origin, Need need) 
   for (int j = 0; j < n; ++j) sum += at(j) - origin;
   out.mean_offset = sum / static_cast<float>(n);
   float r2 = 0;
-  if (need == Need::kDensity) {  // no covariance
+  if (!with_scatter) {
     for (int j = 0; j < n; ++j) r2 = std::max(r2, (at(j) - origin - out.mean_offset).squaredNorm());
     out.radius = std::sqrt(r2);
     return out;
   }
-  Eigen::Matrix3f& cov = out.cov;
   for (int j = 0; j < n; ++j) {
     const Eigen::Vector3f e = at(j) - origin - out.mean_offset;
-    cov.noalias() += e * e.transpose();
+    out.cov.noalias() += e * e.transpose();
     r2 = std::max(r2, e.squaredNorm());
   }
   out.radius = std::sqrt(r2);
-  cov /= static_cast<float>(n);
-  if (need == Need::kRank && surely_rank_two(cov)) return out;  // not degenerate; eigen left for later
-  decompose(cov, out);
+  return out;
+}
+
+// As scatter_points, with the covariance over n and what `need` asks of its decomposition.
+template <class PointAt>
+Pca analyse_points(PointAt at, int n, const Eigen::Vector3f& origin, Need need) {
+  Pca out = scatter_points(at, n, origin, need != Need::kDensity);
+  if (out.degenerate || need == Need::kDensity) return out;
+  out.cov /= static_cast<float>(n);
+  if (need == Need::kRank && surely_rank_two(out.cov)) return out;  // not degenerate; eigen left for later
+  decompose(out.cov, out);
   return out;
 }
 
@@ -90,7 +103,7 @@ struct PcaDescriptors {
   void write_eigen(Index i, const Pca& pca) {
     if (o.keep_normals) normals.col(i) = pca.vectors.col(0);
     if (o.keep_eigen_values) eig_values.col(i) = pca.values;
-    if (o.keep_eigen_vectors) eig_vectors.col(i) = Eigen::Map<const Eigen::Matrix<float, 9, 1>>(pca.vectors.data());
+    if (o.keep_eigen_vectors) eig_vectors.col(i) = flat(pca.vectors);
   }
   void move_into(PointCloud& cloud) {
     if (o.keep_normals) cloud.normals = std::move(normals);

@@ -7,17 +7,12 @@
 #include <utility>
 #include <vector>
 
+#include "box_split.hpp"
 #include "pca.hpp"
 
 namespace robicp {
 
 namespace {
-
-// A point and its column in the cloud, moved around by the split (contiguous, so the partitions stay in cache).
-struct Item {
-  Eigen::Vector3f p;
-  int id;
-};
 
 // The items [first, last) of one leaf box, and what their PCA gives.
 struct Box {
@@ -29,53 +24,9 @@ struct Box {
   int size() const { return last - first; }
 };
 
-// The finite points as items; a non-finite point has no box and is dropped (libpointmatcher's split assumes none).
-std::vector<Item> finite_items(const Matrix3Xf& points) {
-  std::vector<Item> items;
-  items.reserve(static_cast<size_t>(points.cols()));
-  for (Index i = 0; i < points.cols(); ++i)
-    if (points.col(i).allFinite()) items.push_back({points.col(i), static_cast<int>(i)});
-  return items;
-}
-
-// libpointmatcher's argMax: the first axis of largest positive extent, x if none.
-int widest_axis(const Eigen::Vector3f& extent) {
-  int axis = 0;
-  float best = 0;
-  for (int a = 0; a < 3; ++a)
-    if (extent[a] > best) best = extent[a], axis = a;
-  return axis;
-}
-
-// Cuts [first, last) at the median of the box's widest side until a part has at most knn items; the left part
-// takes the larger half. Ties on the coordinate are broken by the column, so the boxes do not depend on the
-// standard library's nth_element.
-void split(std::vector<Item>& items, int first, int last, Eigen::Vector3f lo, Eigen::Vector3f hi, int knn,
-           std::vector<Box>& boxes) {
-  const int count = last - first;
-  if (count <= knn) {
-    Box box;
-    box.first = first, box.last = last;
-    boxes.push_back(box);
-    return;
-  }
-  const int axis = widest_axis(hi - lo);
-  const int mid = first + (count - count / 2);
-  std::nth_element(items.begin() + first, items.begin() + mid, items.begin() + last,
-                   [axis](const Item& a, const Item& b) {
-                     return a.p[axis] < b.p[axis] || (a.p[axis] == b.p[axis] && a.id < b.id);
-                   });
-  const float cut = items[static_cast<size_t>(mid)].p[axis];
-  Eigen::Vector3f left_hi = hi, right_lo = lo;
-  left_hi[axis] = cut;
-  right_lo[axis] = cut;
-  split(items, first, mid, lo, left_hi, knn, boxes);
-  split(items, mid, last, right_lo, hi, knn, boxes);
-}
-
 // The box's PCA (relative to its first point) and whether it is kept.
-void analyse_box(const std::vector<Item>& items, const SamplingSurfaceNormalOptions& o, Box& box) {
-  const Item* it = items.data() + box.first;
+void analyse_box(const std::vector<BoxItem>& items, const SamplingSurfaceNormalOptions& o, Box& box) {
+  const BoxItem* it = items.data() + box.first;
   const bool eigen = o.keep_normals || o.keep_eigen_values || o.keep_eigen_vectors;
   Eigen::Vector3f lo = it[0].p, hi = it[0].p;
   int rep = it[0].id;
@@ -101,7 +52,7 @@ struct NewDescriptors : PcaDescriptors<SamplingSurfaceNormalOptions> {
 
 // samplingMethod 0: each point of a kept box survives with probability ratio, in column order (one draw per
 // such point), with its own other descriptors and its box's new ones.
-void sample_points(PointCloud& cloud, const std::vector<Item>& items, const std::vector<Box>& boxes,
+void sample_points(PointCloud& cloud, const std::vector<BoxItem>& items, const std::vector<Box>& boxes,
                    const SamplingSurfaceNormalOptions& o, Rng& rng) {
   std::vector<int> box_of(static_cast<size_t>(cloud.size()), -1);
   for (size_t b = 0; b < boxes.size(); ++b)
@@ -120,7 +71,7 @@ void sample_points(PointCloud& cloud, const std::vector<Item>& items, const std:
 }
 
 // Column `col` of `out`: the mean of `in` over the box's points, or the representative's column.
-void merge_column(const Eigen::MatrixXf& in, const std::vector<Item>& items, const Box& box, bool average,
+void merge_column(const Eigen::MatrixXf& in, const std::vector<BoxItem>& items, const Box& box, bool average,
                   Eigen::MatrixXf& out, Index col) {
   if (!average) {
     out.col(col) = in.col(box.representative);
@@ -134,7 +85,7 @@ void merge_column(const Eigen::MatrixXf& in, const std::vector<Item>& items, con
 // samplingMethod 1: one point per kept box, its mean, at the place of its lowest column; the other descriptors
 // averaged over the box (averageExistingDescriptors) or taken from that point (libpointmatcher takes whichever
 // point its partition put first).
-void sample_boxes(PointCloud& cloud, const std::vector<Item>& items, const std::vector<Box>& boxes,
+void sample_boxes(PointCloud& cloud, const std::vector<BoxItem>& items, const std::vector<Box>& boxes,
                   const SamplingSurfaceNormalOptions& o) {
   std::vector<const Box*> kept;  // sorted by pointer: a box is too large to move around
   for (const Box& box : boxes)
@@ -172,14 +123,15 @@ SamplingSurfaceNormalFilter::SamplingSurfaceNormalFilter(SamplingSurfaceNormalOp
 
 void SamplingSurfaceNormalFilter::apply(PointCloud& cloud, Rng& rng) const {
   if (cloud.empty()) return;
-  std::vector<Item> items = finite_items(cloud.points);
+  // A non-finite point has no box and is dropped (libpointmatcher's split assumes none).
+  std::vector<BoxItem> items = box_items(cloud.points, true);
   std::vector<Box> boxes;
   boxes.reserve(items.size() / static_cast<size_t>(std::max(1, o_.knn / 2)) + 2);
-  if (!items.empty()) {
-    Eigen::Vector3f lo = items[0].p, hi = items[0].p;
-    for (const Item& it : items) lo = lo.cwiseMin(it.p), hi = hi.cwiseMax(it.p);
-    split(items, 0, static_cast<int>(items.size()), lo, hi, o_.knn, boxes);
-  }
+  split_boxes(items, o_.knn, [&boxes](int first, int last) {
+    Box box;
+    box.first = first, box.last = last;
+    boxes.push_back(box);
+  });
   for (Box& box : boxes) analyse_box(items, o_, box);
   if (o_.sampling_method == 0) sample_points(cloud, items, boxes, o_, rng);
   else sample_boxes(cloud, items, boxes, o_);
