@@ -17,6 +17,28 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# The robicp tool links statically where the archives of its libraries exist: a dynamic one spends more time
+# in the loader (resolving libstdc++, yaml-cpp and SQLite symbols) than a registration of two small scans takes.
+option(ROBICP_STATIC_CLI "Link the robicp tool statically (with libyaml-cpp.a and libsqlite3.a)" ON)
+# Points an imported library target at its static archive, when the archive exists; ok_var: whether it did.
+function(robicp_prefer_archive target archive ok_var)
+  find_library(ROBICP_ARCHIVE_${archive} NAMES ${archive})
+  if(NOT ROBICP_ARCHIVE_${archive} OR NOT TARGET ${target})
+    set(${ok_var} OFF PARENT_SCOPE)
+    return()
+  endif()
+  get_target_property(configs ${target} IMPORTED_CONFIGURATIONS)
+  set_target_properties(${target} PROPERTIES IMPORTED_LOCATION ${ROBICP_ARCHIVE_${archive}})
+  foreach(config ${configs})
+    set_target_properties(${target} PROPERTIES IMPORTED_LOCATION_${config} ${ROBICP_ARCHIVE_${archive}}
+                                               IMPORTED_SONAME_${config} "")
+  endforeach()
+  set(${ok_var} ON PARENT_SCOPE)
+endfunction()
+if(ROBICP_STATIC_CLI)
+  robicp_prefer_archive(yaml-cpp libyaml-cpp.a ROBICP_STATIC_YAML)
+endif()
+
 include(GNUInstallDirs)
 
 # One object library per pipeline stage, so a stage and its tests build alone; `robicp` joins them.

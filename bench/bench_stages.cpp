@@ -1,6 +1,9 @@
-// Speed of single stages: the point-to-plane solve, kNN queries and the all-kNN of SurfaceNormal.
+// Speed of single stages: the readers, the point-to-plane solve, kNN queries and the all-kNN of SurfaceNormal.
 // Run: build/bench/bench_stages
 #include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <functional>
 
 #include "robicp/datasets/perturbation.hpp"
 #include "robicp/filters/surface_normal.hpp"
@@ -93,8 +96,46 @@ void BM_MadScaleNthElement(benchmark::State& state) {
     benchmark::DoNotOptimize(*mid);
   }
 }
+
+// Reading the outdoor scan 1 (with its normals, as SurfaceNormal leaves it) written in one format: MB/s of file.
+void read_format(benchmark::State& state, const std::string& ext,
+                 const std::function<void(const std::string&, const PointCloud&)>& write) {
+  static const PointCloud cloud = [] {
+    PointCloud c = outdoor(1);
+    c.normals = c.points.colwise().normalized();
+    return c;
+  }();
+  const std::string path = (std::filesystem::temp_directory_path() / ("robicp_bench_read" + ext)).string();
+  write(path, cloud);
+  const auto bytes = static_cast<double>(std::filesystem::file_size(path));
+  for (auto _ : state) benchmark::DoNotOptimize(read_cloud(path));
+  state.counters["MB_per_s"] = benchmark::Counter(bytes * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  std::filesystem::remove(path);
+}
+void BM_ReadVtk(benchmark::State& s) { read_format(s, ".vtk", [](auto& p, auto& c) { write_vtk(p, c); }); }
+void BM_ReadPlyAscii(benchmark::State& s) {
+  read_format(s, ".ply", [](auto& p, auto& c) { write_ply(p, c, PlyEncoding::Ascii); });
+}
+void BM_ReadPlyBinary(benchmark::State& s) { read_format(s, ".ply", [](auto& p, auto& c) { write_ply(p, c); }); }
+void BM_ReadPcdAscii(benchmark::State& s) {
+  read_format(s, ".pcd", [](auto& p, auto& c) { write_pcd(p, c, PcdEncoding::Ascii); });
+}
+void BM_ReadPcdBinary(benchmark::State& s) { read_format(s, ".pcd", [](auto& p, auto& c) { write_pcd(p, c); }); }
+void BM_ReadCsv(benchmark::State& s) { read_format(s, ".csv", [](auto& p, auto& c) { write_csv(p, c); }); }
+void BM_ReadXyz(benchmark::State& s) { read_format(s, ".xyz", [](auto& p, auto& c) { write_xyz(p, c); }); }
+void BM_ReadKittiBin(benchmark::State& s) {
+  read_format(s, ".bin", [](auto& p, auto& c) { write_kitti_bin(p, c); });
+}
 }  // namespace
 
+BENCHMARK(BM_ReadVtk)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadPlyAscii)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadPlyBinary)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadPcdAscii)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadPcdBinary)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadCsv)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadXyz)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadKittiBin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MadScaleRadix)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MadScaleNthElement)->Arg(57000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PointToPlaneSolve)->Arg(57000)->Unit(benchmark::kMicrosecond);

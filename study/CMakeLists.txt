@@ -1,5 +1,9 @@
 # The paper's experiment as a product: plan, grid, runner, results database, cluster shards, report.
 find_package(SQLite3 REQUIRED)
+if(ROBICP_STATIC_CLI)
+  robicp_prefer_archive(SQLite::SQLite3 libsqlite3.a ROBICP_STATIC_SQLITE)
+  set(ROBICP_STATIC_SQLITE ${ROBICP_STATIC_SQLITE} PARENT_SCOPE)
+endif()
 file(GLOB_RECURSE ROBICP_STUDY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(robicp_study ${ROBICP_STUDY_SOURCES})
 target_include_directories(robicp_study PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -9,6 +9,7 @@ foreach(src ${ROBICP_TESTS})
   # A stage's tests link only that stage (and what it uses), so they build while other stages change.
   string(REPLACE "test_" "" stage ${name})
   set(deps_io core io)
+  set(deps_io_numbers core io)
   set(deps_filters core matching filters)
   set(deps_matching core matching)
   set(deps_outliers core outliers)

@@ -7,6 +7,7 @@
 
 int main(int argc, char** argv) {
   robicp::retain_freed_memory();  // study, map and register free and reallocate buffers per registration
+  robicp::map_heap_in_huge_pages(256u << 20);  // a page fault per 2 MiB instead of per 4 KiB
   CLI::App app{"robicp: robust point cloud registration (ICP with the 14 outlier filters of Babin et al. 2019)"};
   app.require_subcommand(1);
   robicp::cli::add_register_command(app);

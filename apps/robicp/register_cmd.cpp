@@ -1,4 +1,5 @@
 // `robicp register`: align a reading onto a reference and print the transform.
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -16,17 +17,26 @@ struct RegisterOptions {
   std::uint64_t seed = 1;
 };
 
-void print_times(const StageTimes& t) {
-  std::printf("time (ms): filter reading %.1f, filter reference %.1f, kd-tree %.1f, matching %.1f, outliers %.1f, "
-              "minimization %.1f, checking %.2f, total %.1f\n",
-              1e3 * t.filter_reading, 1e3 * t.filter_reference, 1e3 * t.kdtree, 1e3 * t.matching, 1e3 * t.outliers,
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The registration's stages, after the pipeline's loading and the reading of both clouds.
+void print_times(const StageTimes& t, double load_pipeline, double read_clouds) {
+  std::printf("time (ms): pipeline %.1f, reading clouds %.1f, filter reading %.1f, filter reference %.1f, "
+              "kd-tree %.1f, matching %.1f, outliers %.1f, minimization %.1f, checking %.2f, total %.1f\n",
+              1e3 * load_pipeline, 1e3 * read_clouds, 1e3 * t.filter_reading, 1e3 * t.filter_reference,
+              1e3 * t.kdtree, 1e3 * t.matching, 1e3 * t.outliers,
               1e3 * t.minimization, 1e3 * t.checking, 1e3 * t.total);
 }
 
 int run(const RegisterOptions& o) {
+  const Clock::time_point t0 = Clock::now();
   const Icp icp(o.config.empty() ? default_pipeline() : load_pipeline(o.config));
+  const double pipeline_seconds = seconds_since(t0);
+  const Clock::time_point t1 = Clock::now();
   const PointCloud reference = read_cloud(o.reference);
   const PointCloud reading = read_cloud(o.reading);
+  const double read_seconds = seconds_since(t1);
   const Eigen::Isometry3d initial = o.initial.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.initial);
   const Result r = icp(reading, reference, initial, o.seed);
 
@@ -37,7 +47,7 @@ int run(const RegisterOptions& o) {
   if (r.degenerate) std::printf("WARNING: under-constrained problem: %s\n", r.message.c_str());
   std::printf("points after filters: reading %ld, reference %ld; inlier ratio %.3f\n",
               static_cast<long>(r.reading_points), static_cast<long>(r.reference_points), r.inlier_ratio);
-  print_times(r.times);
+  print_times(r.times, pipeline_seconds, read_seconds);
   if (!o.output.empty()) write_transform(o.output, r.transform);
   if (!o.aligned.empty()) {
     PointCloud moved = reading;

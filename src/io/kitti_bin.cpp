@@ -10,7 +10,8 @@ using namespace io_detail;
 
 // The reader proper; read_kitti_bin adds the memory guard.
 static PointCloud parse_kitti_bin(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
+  const FileBytes file = map_file_bytes(path);
+  const std::string_view bytes = file.view();
   constexpr std::size_t record = 16;
   const std::size_t n = bytes.size() / record;
   if (bytes.size() % record != 0)

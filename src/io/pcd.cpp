@@ -191,7 +191,7 @@ void read_ascii_points(TextScanner& in, std::uint64_t n, const std::vector<std::
 }
 
 // DATA binary: n fixed-size records from byte `start`.
-void read_binary_points(const std::string& path, const std::string& bytes, std::size_t start, std::uint64_t n,
+void read_binary_points(const std::string& path, std::string_view bytes, std::size_t start, std::uint64_t n,
                         const Columns& c, CloudBuilder& builder) {
   const std::size_t left = bytes.size() - start;
   if (n > left / c.record)
@@ -211,7 +211,8 @@ void read_binary_points(const std::string& path, const std::string& bytes, std::
 
 // The reader proper; read_pcd adds the memory guard.
 static PointCloud parse_pcd(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
+  const FileBytes file = map_file_bytes(path);
+  const std::string_view bytes = file.view();
   TextScanner in(bytes, path);
   Header h = parse_header(in);
   const std::vector<Scalar> types = field_types(path, h);

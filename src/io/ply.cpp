@@ -105,7 +105,7 @@ Header parse_header(TextScanner& in) {
 }
 
 // Binary records: every read is bounds-checked against the buffer.
-void read_binary(const std::string& path, const std::string& bytes, std::size_t pos, const Header& h,
+void read_binary(const std::string& path, std::string_view bytes, std::size_t pos, const Header& h,
                  CloudBuilder& builder) {
   for (const Element& e : h.elements) {
     std::size_t fixed = 0;
@@ -207,7 +207,8 @@ void read_ascii(TextScanner& in, const Header& h, CloudBuilder& builder) {
 
 // The reader proper; read_ply adds the memory guard.
 static PointCloud parse_ply(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
+  const FileBytes file = map_file_bytes(path);
+  const std::string_view bytes = file.view();
   TextScanner in(bytes, path);
   const Header h = parse_header(in);
   const Element* vertex = nullptr;

@@ -23,7 +23,8 @@ char detect_delimiter(std::string_view line) {
 
 // The reader proper; read_table adds the memory guard.
 static PointCloud parse_table(const std::string& path, const DefaultNames& default_names) {
-  const std::string bytes = read_file_bytes(path);
+  const FileBytes file = map_file_bytes(path);
+  const std::string_view bytes = file.view();
   TextScanner in(bytes, path);
   std::string_view line;
   bool found = false;

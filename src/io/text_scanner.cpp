@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
+#include <type_traits>
 
 #include "robicp/error.hpp"
 
@@ -16,12 +17,71 @@ inline bool is_space(char c) {
          (c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\v' || c == '\f');
 }
 
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// Clinger's fast path (Clinger 1990, "How to read floating point numbers accurately"): "[-]ddd[.ddd]" with
+// digits m < 2^53 and k <= 22 after the point is m / 10^k with both exact in double, so one IEEE division
+// rounds it correctly to double. Rounding that to float gives the correctly rounded float (the value
+// from_chars gives, bit for bit) unless the double lies exactly halfway between two floats, which is left
+// to from_chars. Parses from `p` and moves it past the number; false (p unspecified) leaves the text to
+// from_chars.
+inline bool parse_plain_float(const char*& p, const char* end, float& out) {
+  constexpr std::uint64_t max_exact = std::uint64_t{1} << 53;
+  const bool negative = p != end && *p == '-';
+  p += negative;
+  std::uint64_t m = 0;
+  const char* const int_begin = p;
+  for (; p != end && static_cast<unsigned>(*p - '0') < 10; ++p) {
+    if (m >= max_exact / 10) return false;
+    m = m * 10 + static_cast<unsigned>(*p - '0');
+  }
+  if (p == int_begin) return false;
+  int k = 0;
+  if (p != end && *p == '.') {
+    const char* const frac_begin = ++p;
+    for (; p != end && static_cast<unsigned>(*p - '0') < 10; ++p) {
+      if (m >= max_exact / 10) return false;
+      m = m * 10 + static_cast<unsigned>(*p - '0');
+    }
+    k = static_cast<int>(p - frac_begin);
+    if (k == 0 || k > 22) return false;
+  }
+  // m / 10^k is 0 or in [1e-22, 2^53]: a normal float, where a halfway double has its 29 bits below
+  // float precision equal to 1000...0.
+  const double d = static_cast<double>(m) / kPow10[k];
+  std::uint64_t bits;
+  std::memcpy(&bits, &d, sizeof bits);
+  if ((bits & ((std::uint64_t{1} << 29) - 1)) == (std::uint64_t{1} << 28)) return false;
+  const auto v = static_cast<float>(d);
+  out = negative ? -v : v;
+  return true;
+}
+
+// Digits only, below 10^19 (no overflow); false leaves the text to from_chars.
+inline bool parse_plain_uint(const char*& p, const char* end, std::uint64_t& out) {
+  const char* const begin = p;
+  std::uint64_t v = 0;
+  for (; p != end && static_cast<unsigned>(*p - '0') < 10; ++p) v = v * 10 + static_cast<unsigned>(*p - '0');
+  out = v;
+  return p != begin && p - begin <= 19;
+}
+
+template <class Number, class Plain>
+bool parse_whole(std::string_view t, Number& out, Plain plain) {
+  const char* p = t.data();
+  const char* const end = p + t.size();
+  return plain(p, end, out) && p == end;
+}
+
 template <class Real>
 bool parse_real(std::string_view t, Real& out) {
   if (!t.empty() && t.front() == '+') {
     t.remove_prefix(1);
     if (!t.empty() && (t.front() == '-' || t.front() == '+')) return false;
   }
+  if constexpr (std::is_same_v<Real, float>)
+    if (parse_whole(t, out, parse_plain_float)) return true;
   const char* end = t.data() + t.size();
   auto r = std::from_chars(t.data(), end, out);
   if (r.ptr != end) return false;
@@ -49,6 +109,7 @@ bool parse_double(std::string_view t, double& out) { return parse_real(t, out); 
 
 bool parse_uint(std::string_view t, std::uint64_t& out) {
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  if (parse_whole(t, out, parse_plain_uint)) return true;
   const char* end = t.data() + t.size();
   auto r = std::from_chars(t.data(), end, out);
   return !t.empty() && r.ec == std::errc() && r.ptr == end;
@@ -105,22 +166,58 @@ bool TextScanner::next_line(std::string_view& line) {
   return true;
 }
 
-bool TextScanner::next_token(std::string_view& token) {
-  const char* s = text_.data();
-  const std::size_t n = text_.size();
-  while (pos_ < n && is_space(s[pos_])) {
-    if (s[pos_] == '\n') ++next_line_;
-    ++pos_;
-  }
-  if (pos_ == n) {
+const char* TextScanner::skip_spaces() {
+  // Locals, not members, in the loop: a store to a member could alias the chars read.
+  const char* const end = text_.data() + text_.size();
+  const char* p = text_.data() + pos_;
+  std::size_t lines = 0;
+  for (; p != end && is_space(*p); ++p) lines += *p == '\n';
+  next_line_ += lines;
+  pos_ = static_cast<std::size_t>(p - text_.data());
+  if (p == end) {
     line_ = eof_line();
-    return false;
+    return nullptr;
   }
   line_ = next_line_;
-  const std::size_t start = pos_;
-  while (pos_ < n && !is_space(s[pos_])) ++pos_;
-  token = std::string_view(s + start, pos_ - start);
+  return p;
+}
+
+std::string_view TextScanner::take_token(const char* p) {
+  const char* const end = text_.data() + text_.size();
+  const char* const start = p;
+  while (p != end && !is_space(*p)) ++p;
+  pos_ = static_cast<std::size_t>(p - text_.data());
+  return {start, static_cast<std::size_t>(p - start)};
+}
+
+bool TextScanner::next_token(std::string_view& token) {
+  const char* p = skip_spaces();
+  if (!p) return false;
+  token = take_token(p);
   return true;
+}
+
+template <class Number, class Plain, class Parse>
+TextScanner::Scan TextScanner::next_number(Number& out, std::string_view& token, Plain plain, Parse parse) {
+  const char* const start = skip_spaces();
+  if (!start) return Scan::End;
+  const char* const end = text_.data() + text_.size();
+  const char* p = start;
+  // The plain number must fill the token; anything else goes through the whole-token parse.
+  if (plain(p, end, out) && (p == end || is_space(*p))) {
+    pos_ = static_cast<std::size_t>(p - text_.data());
+    return Scan::Number;
+  }
+  token = take_token(start);
+  return parse(token, out) ? Scan::Number : Scan::NotNumber;
+}
+
+TextScanner::Scan TextScanner::next_float(float& out, std::string_view& token) {
+  return next_number(out, token, parse_plain_float, parse_float);
+}
+
+TextScanner::Scan TextScanner::next_uint(std::uint64_t& out, std::string_view& token) {
+  return next_number(out, token, parse_plain_uint, parse_uint);
 }
 
 std::string_view TextScanner::expect_token(const std::string& what) {

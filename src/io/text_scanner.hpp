@@ -32,6 +32,12 @@ class TextScanner {
   bool next_line(std::string_view& line);
   // Token mode: the next blank-separated token, crossing lines; false at end of text.
   bool next_token(std::string_view& token);
+  // Token mode, one number read in place (no token for the common plain decimals): Number sets `out`;
+  // NotNumber sets `token` to the token that is not one; End at end of text. Same values as parse_float
+  // (parse_uint) of next_token's token.
+  enum class Scan { Number, NotNumber, End };
+  Scan next_float(float& out, std::string_view& token);
+  Scan next_uint(std::uint64_t& out, std::string_view& token);
   // Token mode with errors naming what was expected: "expected <what>, found ...".
   std::string_view expect_token(const std::string& what);
   std::uint64_t expect_count(const std::string& what);
@@ -51,6 +57,13 @@ class TextScanner {
   std::size_t eof_line() const {
     return !text_.empty() && text_.back() == '\n' && next_line_ > 1 ? next_line_ - 1 : next_line_;
   }
+
+  // Past blanks and newlines: the token's first char, or null at end of text (line_ set either way).
+  const char* skip_spaces();
+  // The token starting at `p`; pos_ moves past it.
+  std::string_view take_token(const char* p);
+  template <class Number, class Plain, class Parse>
+  Scan next_number(Number& out, std::string_view& token, Plain plain, Parse parse);
 
   std::string_view text_;
   std::string file_;

@@ -62,14 +62,14 @@ void read_block(TextScanner& in, const std::string& section, const std::string& 
     if (i == capacity) in.fail(says + " says " + std::to_string(items) + " points, more than the file can hold");
     for (int r = 0; r < dim; ++r) {
       float v;
-      const bool got = in.next_token(t);
-      if (got && parse_float(t, v)) {
+      const TextScanner::Scan got = in.next_float(v, t);
+      if (got == TextScanner::Scan::Number) {
         layout.count(in, section);
         if (out) out[i * static_cast<std::uint64_t>(dim) + static_cast<std::uint64_t>(r)] = v;
         continue;
       }
       const std::string n = std::to_string(items);
-      if (!got)
+      if (got == TextScanner::Scan::End)
         in.fail(says + " says " + n + " points but the file ends after " + std::to_string(i) + " (in " + section + ")");
       if (r == 0 && std::isalpha(static_cast<unsigned char>(t[0])) && t != "nan" && t != "inf")
         in.fail(says + " says " + n + " points but " + section + " ends after " + std::to_string(i) + " (found " +
@@ -88,9 +88,10 @@ void skip_cells(TextScanner& in, const std::string& section) {
     std::string_view t;
     std::uint64_t v;
     for (std::uint64_t i = 0; i < count; ++i) {
-      if (!in.next_token(t))
+      const TextScanner::Scan got = in.next_uint(v, t);
+      if (got == TextScanner::Scan::End)
         in.fail(what + " says " + std::to_string(count) + " numbers but the file ends after " + std::to_string(i));
-      if (!parse_uint(t, v))
+      if (got == TextScanner::Scan::NotNumber)
         in.fail("expected " + std::to_string(count) + " whole numbers in " + what + ", found " + quote(t) + " after " +
                 std::to_string(i));
     }
@@ -229,7 +230,8 @@ void skip_metadata(TextScanner& in) {
 
 // The reader proper; read_vtk adds the memory guard.
 static PointCloud parse_vtk(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
+  const FileBytes file = map_file_bytes(path);
+  const std::string_view bytes = file.view();
   TextScanner in(bytes, path);
   read_preamble(in);
   VtkState s;

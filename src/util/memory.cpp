@@ -1,6 +1,8 @@
 #include "robicp/util/memory.hpp"
 
+#include <sys/mman.h>
 #include <sys/resource.h>
+#include <unistd.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -48,6 +50,8 @@ std::uint64_t env_budget() {
   return static_cast<std::uint64_t>(value * scale);
 }
 
+void* small_page_heap = nullptr;  // see map_heap_in_huge_pages
+
 std::uint64_t left(std::uint64_t limit, std::uint64_t used) {
   if (limit == kUnknown) return kUnknown;
   return used == kUnknown ? limit : (limit > used ? limit - used : 0);
@@ -92,6 +96,29 @@ void retain_freed_memory() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
+void map_heap_in_huge_pages(std::size_t bytes) {
+#if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = 2u << 20;  // the x86-64 and arm64 (4 KiB granule) huge page
+  // More than the heap's free top at start-up (under glibc's 128 KiB top pad), so it grows the heap, by
+  // `bytes` more with this top pad; the new top's header, written at the block's end, is the only page touched.
+  constexpr std::size_t probe = 256u << 10;
+  mallopt(M_TOP_PAD, static_cast<int>(std::min<std::size_t>(bytes, 1u << 30)));
+  void* block = std::malloc(probe);
+  mallopt(M_TOP_PAD, 128 << 10);  // glibc's default again
+  if (!block) return;
+  const auto at = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t begin = (at + probe + 64 + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(huge - 1);
+  std::free(block);
+  if (end <= begin || madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) != 0) return;
+  // The heap below the first huge page stays allocated, untouched (address space only), so that the next
+  // allocations start on huge pages.
+  small_page_heap = std::malloc(begin - at - 64);
+#else
+  (void)bytes;
 #endif
 }
 

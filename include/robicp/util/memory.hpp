@@ -1,6 +1,7 @@
 #pragma once
 // Memory budget: large inputs are checked before the work that would exhaust memory, so that a too large
 // reading gets a clear message instead of an allocator abort or the kernel's OOM killer.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -32,5 +33,12 @@ extern const char* const kSubsampleAdvice;
 // a few MiB of buffers; given back each time, they returned as page faults, which cost 17 % of a study on
 // this VM class (measured). The study runner and the CLI call it; a program with many registrations may too.
 void retain_freed_memory();
+
+// Grows the heap by `bytes` of address space and asks for it in transparent huge pages (glibc, Linux with THP
+// in "madvise" mode or "always"): the next `bytes` of allocations of the calling thread take a page fault per
+// 2 MiB instead of per 4 KiB. A fresh 4 KiB page costs 6 to 10 us on this VM class (shadow paging), a 2 MiB
+// one about 0.3 us per 4 KiB (measured), which was a third of a `robicp register` on two 25 000 point scans.
+// Call once, at start-up, after retain_freed_memory (which keeps the heap from being trimmed).
+void map_heap_in_huge_pages(std::size_t bytes);
 
 }  // namespace robicp
