@@ -104,6 +104,21 @@ Header parse_header(TextScanner& in) {
   return h;
 }
 
+// Vertex records of scalars only, `e.count` of them from `data`: the offsets computed once.
+void read_records(const char* data, const Element& e, bool swap, CloudBuilder& builder) {
+  std::vector<std::size_t> offsets;
+  std::size_t record = 0;
+  for (const Property& p : e.props) {
+    offsets.push_back(record);
+    record += static_cast<std::size_t>(scalar_size(p.type));
+  }
+  for (std::uint64_t i = 0; i < e.count; ++i) {
+    const char* r = data + i * record;
+    for (std::size_t c = 0; c < offsets.size(); ++c)
+      builder.set(c, static_cast<Index>(i), load_scalar(r + offsets[c], e.props[c].type, swap));
+  }
+}
+
 // Binary records: every read is bounds-checked against the buffer.
 void read_binary(const std::string& path, std::string_view bytes, std::size_t pos, const Header& h,
                  CloudBuilder& builder) {
@@ -128,7 +143,8 @@ void read_binary(const std::string& path, std::string_view bytes, std::size_t po
                           std::to_string(left) + " bytes of data follow (at least " + std::to_string(fixed) + " each)");
     }
     if (e.is_vertex()) builder.allocate(static_cast<Index>(e.count));
-    if (!has_list && !e.is_vertex()) {
+    if (!has_list) {  // fixed-size records, all within the buffer (checked above)
+      if (e.is_vertex()) read_records(bytes.data() + pos, e, h.swap, builder);
       pos += static_cast<std::size_t>(e.count) * fixed;
       continue;
     }

@@ -17,38 +17,33 @@ inline bool is_space(char c) {
          (c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\v' || c == '\f');
 }
 
-constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                             1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
 
-// Clinger's fast path (Clinger 1990, "How to read floating point numbers accurately"): "[-]ddd[.ddd]" with
-// digits m < 2^53 and k <= 22 after the point is m / 10^k with both exact in double, so one IEEE division
-// rounds it correctly to double. Rounding that to float gives the correctly rounded float (the value
-// from_chars gives, bit for bit) unless the double lies exactly halfway between two floats, which is left
-// to from_chars. Parses from `p` and moves it past the number; false (p unspecified) leaves the text to
-// from_chars.
+// Clinger's fast path (Clinger 1990, "How to read floating point numbers accurately"): "[-]ddd[.ddd]" with at
+// most 15 digits is m / 10^k with m < 2^53 and k <= 15, both exact in double, so one IEEE division rounds it
+// correctly to double. Rounding that to float gives the correctly rounded float (the value from_chars gives,
+// bit for bit) unless the double lies exactly halfway between two floats, which is left to from_chars.
+// Parses from `p` and moves it past the number; false (p unspecified) leaves the text to from_chars.
 inline bool parse_plain_float(const char*& p, const char* end, float& out) {
-  constexpr std::uint64_t max_exact = std::uint64_t{1} << 53;
   const bool negative = p != end && *p == '-';
   p += negative;
-  std::uint64_t m = 0;
+  std::uint64_t m = 0;  // may wrap past 19 digits: such numbers are rejected below
   const char* const int_begin = p;
-  for (; p != end && static_cast<unsigned>(*p - '0') < 10; ++p) {
-    if (m >= max_exact / 10) return false;
-    m = m * 10 + static_cast<unsigned>(*p - '0');
-  }
-  if (p == int_begin) return false;
-  int k = 0;
+  for (; p != end && static_cast<unsigned>(*p - '0') < 10; ++p) m = m * 10 + static_cast<unsigned>(*p - '0');
+  std::ptrdiff_t digits = p - int_begin;
+  if (digits == 0) return false;
+  std::ptrdiff_t k = 0;
   if (p != end && *p == '.') {
     const char* const frac_begin = ++p;
-    for (; p != end && static_cast<unsigned>(*p - '0') < 10; ++p) {
-      if (m >= max_exact / 10) return false;
-      m = m * 10 + static_cast<unsigned>(*p - '0');
-    }
-    k = static_cast<int>(p - frac_begin);
-    if (k == 0 || k > 22) return false;
+    for (; p != end && static_cast<unsigned>(*p - '0') < 10; ++p) m = m * 10 + static_cast<unsigned>(*p - '0');
+    k = p - frac_begin;
+    if (k == 0) return false;
+    digits += k;
   }
-  // m / 10^k is 0 or in [1e-22, 2^53]: a normal float, where a halfway double has its 29 bits below
-  // float precision equal to 1000...0.
+  if (digits > 15) return false;
+  // m / 10^k is 0 or in [1e-15, 1e15): a normal float, where a halfway double has its 29 bits below float
+  // precision equal to 1000...0.
   const double d = static_cast<double>(m) / kPow10[k];
   std::uint64_t bits;
   std::memcpy(&bits, &d, sizeof bits);

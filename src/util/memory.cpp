@@ -8,28 +8,42 @@
 #endif
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
 #include <limits>
-#include <sstream>
 
 namespace robicp {
 
 namespace {
 constexpr std::uint64_t kUnknown = std::numeric_limits<std::uint64_t>::max();
 
-// A "Key:   123 kB" field of /proc/meminfo or /proc/self/status, in bytes (kUnknown if absent).
-std::uint64_t proc_field(const char* file, const std::string& key) {
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.compare(0, key.size(), key) != 0 || line.size() <= key.size() || line[key.size()] != ':') continue;
-    std::istringstream fields(line.substr(key.size() + 1));
-    std::uint64_t kb = 0;
-    if (fields >> kb) return kb * 1024;
+// The "Key:   123 kB" fields of /proc/meminfo or /proc/self/status, in bytes (kUnknown where absent): one
+// read of the file, no streams (the check runs before every data filter and file read).
+template <std::size_t N>
+std::array<std::uint64_t, N> proc_fields(const char* file, const std::array<const char*, N>& keys) {
+  std::array<std::uint64_t, N> out;
+  out.fill(kUnknown);
+  std::FILE* f = std::fopen(file, "r");
+  if (!f) return out;
+  char text[8192];
+  const std::size_t n = std::fread(text, 1, sizeof text - 1, f);
+  std::fclose(f);
+  text[n] = '\0';
+  for (const char* line = text; *line;) {
+    for (std::size_t k = 0; k < N; ++k) {
+      const std::size_t len = std::strlen(keys[k]);
+      if (std::strncmp(line, keys[k], len) != 0 || line[len] != ':') continue;
+      char* end = nullptr;
+      const unsigned long long kb = std::strtoull(line + len + 1, &end, 10);
+      if (end != line + len + 1) out[k] = static_cast<std::uint64_t>(kb) * 1024;
+    }
+    const char* next = std::strchr(line, '\n');
+    if (!next) break;
+    line = next + 1;
   }
-  return kUnknown;
+  return out;
 }
 
 // ROBICP_MAX_MEMORY: "2G", "512M", "1048576"; kUnknown if unset or malformed.
@@ -60,12 +74,15 @@ std::uint64_t left(std::uint64_t limit, std::uint64_t used) {
 
 std::uint64_t available_memory() {
   std::uint64_t avail = kUnknown;
-  const std::uint64_t mem = proc_field("/proc/meminfo", "MemAvailable"), swap = proc_field("/proc/meminfo", "SwapFree");
+  const auto [mem, swap] = proc_fields<2>("/proc/meminfo", {"MemAvailable", "SwapFree"});
   if (mem != kUnknown) avail = mem + (swap == kUnknown ? 0 : swap);
   rlimit as{};
-  if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY)
-    avail = std::min(avail, left(static_cast<std::uint64_t>(as.rlim_cur), proc_field("/proc/self/status", "VmSize")));
-  return std::min(avail, left(env_budget(), proc_field("/proc/self/status", "VmRSS")));
+  const bool limited = getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY;
+  const std::uint64_t budget = env_budget();
+  if (!limited && budget == kUnknown) return avail;  // /proc/self/status is needed only for a limit
+  const auto [size, rss] = proc_fields<2>("/proc/self/status", {"VmSize", "VmRSS"});
+  if (limited) avail = std::min(avail, left(static_cast<std::uint64_t>(as.rlim_cur), size));
+  return std::min(avail, left(budget, rss));
 }
 
 std::string format_bytes(std::uint64_t bytes) {
