@@ -64,8 +64,6 @@ std::uint64_t env_budget() {
   return static_cast<std::uint64_t>(value * scale);
 }
 
-void* small_page_heap = nullptr;  // see map_heap_in_huge_pages
-
 std::uint64_t left(std::uint64_t limit, std::uint64_t used) {
   if (limit == kUnknown) return kUnknown;
   return used == kUnknown ? limit : (limit > used ? limit - used : 0);
@@ -115,6 +113,10 @@ void retain_freed_memory() {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
 }
+
+// The block held by map_heap_in_huge_pages; external, so that the compiler keeps the allocation of a block
+// that nothing reads.
+void* small_page_heap = nullptr;
 
 void map_heap_in_huge_pages(std::size_t bytes) {
 #if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
