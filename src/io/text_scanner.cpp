@@ -161,7 +161,7 @@ bool TextScanner::next_line(std::string_view& line) {
   return true;
 }
 
-const char* TextScanner::skip_spaces() {
+inline const char* TextScanner::skip_spaces() {
   // Locals, not members, in the loop: a store to a member could alias the chars read.
   const char* const end = text_.data() + text_.size();
   const char* p = text_.data() + pos_;
@@ -177,7 +177,7 @@ const char* TextScanner::skip_spaces() {
   return p;
 }
 
-std::string_view TextScanner::take_token(const char* p) {
+inline std::string_view TextScanner::take_token(const char* p) {
   const char* const end = text_.data() + text_.size();
   const char* const start = p;
   while (p != end && !is_space(*p)) ++p;
