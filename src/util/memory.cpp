@@ -1,33 +1,49 @@
 #include "robicp/util/memory.hpp"
 
+#include <sys/mman.h>
 #include <sys/resource.h>
+#include <unistd.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
 #include <limits>
-#include <sstream>
 
 namespace robicp {
 
 namespace {
 constexpr std::uint64_t kUnknown = std::numeric_limits<std::uint64_t>::max();
 
-// A "Key:   123 kB" field of /proc/meminfo or /proc/self/status, in bytes (kUnknown if absent).
-std::uint64_t proc_field(const char* file, const std::string& key) {
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.compare(0, key.size(), key) != 0 || line.size() <= key.size() || line[key.size()] != ':') continue;
-    std::istringstream fields(line.substr(key.size() + 1));
-    std::uint64_t kb = 0;
-    if (fields >> kb) return kb * 1024;
+// The "Key:   123 kB" fields of /proc/meminfo or /proc/self/status, in bytes (kUnknown where absent): one
+// read of the file, no streams (the check runs before every data filter and file read).
+template <std::size_t N>
+std::array<std::uint64_t, N> proc_fields(const char* file, const std::array<const char*, N>& keys) {
+  std::array<std::uint64_t, N> out;
+  out.fill(kUnknown);
+  std::FILE* f = std::fopen(file, "r");
+  if (!f) return out;
+  char text[8192];
+  const std::size_t n = std::fread(text, 1, sizeof text - 1, f);
+  std::fclose(f);
+  text[n] = '\0';
+  for (const char* line = text; *line;) {
+    for (std::size_t k = 0; k < N; ++k) {
+      const std::size_t len = std::strlen(keys[k]);
+      if (std::strncmp(line, keys[k], len) != 0 || line[len] != ':') continue;
+      char* end = nullptr;
+      const unsigned long long kb = std::strtoull(line + len + 1, &end, 10);
+      if (end != line + len + 1) out[k] = static_cast<std::uint64_t>(kb) * 1024;
+    }
+    const char* next = std::strchr(line, '\n');
+    if (!next) break;
+    line = next + 1;
   }
-  return kUnknown;
+  return out;
 }
 
 // ROBICP_MAX_MEMORY: "2G", "512M", "1048576"; kUnknown if unset or malformed.
@@ -56,12 +72,15 @@ std::uint64_t left(std::uint64_t limit, std::uint64_t used) {
 
 std::uint64_t available_memory() {
   std::uint64_t avail = kUnknown;
-  const std::uint64_t mem = proc_field("/proc/meminfo", "MemAvailable"), swap = proc_field("/proc/meminfo", "SwapFree");
+  const auto [mem, swap] = proc_fields<2>("/proc/meminfo", {"MemAvailable", "SwapFree"});
   if (mem != kUnknown) avail = mem + (swap == kUnknown ? 0 : swap);
   rlimit as{};
-  if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY)
-    avail = std::min(avail, left(static_cast<std::uint64_t>(as.rlim_cur), proc_field("/proc/self/status", "VmSize")));
-  return std::min(avail, left(env_budget(), proc_field("/proc/self/status", "VmRSS")));
+  const bool limited = getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY;
+  const std::uint64_t budget = env_budget();
+  if (!limited && budget == kUnknown) return avail;  // /proc/self/status is needed only for a limit
+  const auto [size, rss] = proc_fields<2>("/proc/self/status", {"VmSize", "VmRSS"});
+  if (limited) avail = std::min(avail, left(static_cast<std::uint64_t>(as.rlim_cur), size));
+  return std::min(avail, left(budget, rss));
 }
 
 std::string format_bytes(std::uint64_t bytes) {
@@ -92,6 +111,33 @@ void retain_freed_memory() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
+// The block held by map_heap_in_huge_pages; external, so that the compiler keeps the allocation of a block
+// that nothing reads.
+void* small_page_heap = nullptr;
+
+void map_heap_in_huge_pages(std::size_t bytes) {
+#if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = 2u << 20;  // the x86-64 and arm64 (4 KiB granule) huge page
+  // More than the heap's free top at start-up (under glibc's 128 KiB top pad), so it grows the heap, by
+  // `bytes` more with this top pad; the new top's header, written at the block's end, is the only page touched.
+  constexpr std::size_t probe = 256u << 10;
+  mallopt(M_TOP_PAD, static_cast<int>(std::min<std::size_t>(bytes, 1u << 30)));
+  void* block = std::malloc(probe);
+  mallopt(M_TOP_PAD, 128 << 10);  // glibc's default again
+  if (!block) return;
+  const auto at = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t begin = (at + probe + 64 + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(huge - 1);
+  std::free(block);
+  if (end <= begin || madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) != 0) return;
+  // The heap below the first huge page stays allocated, untouched (address space only), so that the next
+  // allocations start on huge pages.
+  small_page_heap = std::malloc(begin - at - 64);
+#else
+  (void)bytes;
 #endif
 }
 
