@@ -1,7 +1,9 @@
 // `robicp register`: align a reading onto a reference and print the transform.
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.hpp"
 #include "robicp/io/io.hpp"
@@ -16,11 +18,53 @@ struct RegisterOptions {
   std::uint64_t seed = 1;
 };
 
-void print_times(const StageTimes& t) {
-  std::printf("time (ms): filter reading %.1f, filter reference %.1f, kd-tree %.1f, matching %.1f, outliers %.1f, "
-              "minimization %.1f, checking %.2f, total %.1f\n",
-              1e3 * t.filter_reading, 1e3 * t.filter_reference, 1e3 * t.kdtree, 1e3 * t.matching, 1e3 * t.outliers,
-              1e3 * t.minimization, 1e3 * t.checking, 1e3 * t.total);
+std::string times_line(const StageTimes& t) {
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "time (ms): filter reading %.1f, filter reference %.1f, kd-tree %.1f, matching %.1f, outliers %.1f, "
+                "minimization %.1f, checking %.2f, total %.1f\n",
+                1e3 * t.filter_reading, 1e3 * t.filter_reference, 1e3 * t.kdtree, 1e3 * t.matching, 1e3 * t.outliers,
+                1e3 * t.minimization, 1e3 * t.checking, 1e3 * t.total);
+  return buf;
+}
+
+void write_times_csv(const std::string& path, const StageTimes& t) {
+  std::ofstream out(path);
+  out << "stage,seconds\nfilter_reading," << t.filter_reading << "\nfilter_reference," << t.filter_reference
+      << "\nkdtree," << t.kdtree << "\nmatching," << t.matching << "\noutliers," << t.outliers << "\nminimization,"
+      << t.minimization << "\nchecking," << t.checking << "\ntotal," << t.total << "\n";
+  if (!out) std::fprintf(stderr, "warning: cannot write %s\n", path.c_str());
+}
+
+void append_to(const std::string& path, const std::string& text) {
+  if (path.empty() || text.empty()) return;
+  std::ofstream out(path, std::ios::app);
+  out << text;
+}
+
+// The report: transform, status, warnings, counts and times. Returns (report, warnings).
+std::pair<std::string, std::string> report(const Result& r) {
+  std::ostringstream out, warn;
+  out << "transform (reading -> reference):\n" << format_transform(r.transform);
+  out << "status: " << to_string(r.status) << " after " << r.iterations << " iterations"
+      << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
+  if (r.refined_at > 0) out << "coarse-to-fine scale refined after iteration " << r.refined_at << "\n";
+  if (r.degenerate) warn << "WARNING: under-constrained problem: " << r.message << "\n";
+  if (!r.ok()) warn << "registration failed: " << r.message << "\n";
+  char counts[200];
+  std::snprintf(counts, sizeof counts, "points after filters: reading %ld, reference %ld; inlier ratio %.3f\n",
+                static_cast<long>(r.reading_points), static_cast<long>(r.reference_points), r.inlier_ratio);
+  return {out.str() + (r.degenerate ? warn.str() : "") + counts + times_line(r.times), warn.str()};
+}
+
+// The config's inspector: and logger: (libpointmatcher's), as copies of the report and the times.
+void inspect_and_log(const Pipeline& p, const Result& r, const std::string& text, const std::string& warnings) {
+  if (p.inspection.times_to_stderr) std::fputs(times_line(r.times).c_str(), stderr);
+  if (!p.inspection.stats_file.empty()) write_times_csv(p.inspection.stats_file, r.times);
+  if (p.inspection.dumps_iterations)
+    std::fputs("note: VTKFileInspector: robicp writes no per-iteration VTK files (use --aligned)\n", stderr);
+  append_to(p.logging.info_file, text);
+  append_to(p.logging.warning_file, warnings);
 }
 
 int run(const RegisterOptions& o) {
@@ -30,14 +74,9 @@ int run(const RegisterOptions& o) {
   const Eigen::Isometry3d initial = o.initial.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.initial);
   const Result r = icp(reading, reference, initial, o.seed);
 
-  std::printf("transform (reading -> reference):\n%s", format_transform(r.transform).c_str());
-  std::printf("status: %s after %d iterations%s%s\n", to_string(r.status), r.iterations,
-              r.message.empty() ? "" : " (", r.message.empty() ? "" : (r.message + ")").c_str());
-  if (r.refined_at > 0) std::printf("coarse-to-fine scale refined after iteration %d\n", r.refined_at);
-  if (r.degenerate) std::printf("WARNING: under-constrained problem: %s\n", r.message.c_str());
-  std::printf("points after filters: reading %ld, reference %ld; inlier ratio %.3f\n",
-              static_cast<long>(r.reading_points), static_cast<long>(r.reference_points), r.inlier_ratio);
-  print_times(r.times);
+  const auto [text, warnings] = report(r);
+  std::fputs(text.c_str(), stdout);
+  inspect_and_log(icp.pipeline(), r, text, warnings);
   if (!o.output.empty()) write_transform(o.output, r.transform);
   if (!o.aligned.empty()) {
     PointCloud moved = reading;

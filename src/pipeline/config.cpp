@@ -14,6 +14,8 @@ Registries make_registries() {
   register_outlier_filters(r.outlier_filters);
   register_error_minimizers(r.error_minimizers);
   register_transformation_checkers(r.checkers);
+  register_inspectors(r.inspectors);
+  register_loggers(r.loggers);
   r.matcher = ModuleSpec{"KDTreeMatcher",
                          "k nearest reference points of each reading point (nanoflann kd-tree)",
                          {int_param("knn", 1, "number of matches per reading point", 1, 64),
@@ -23,12 +25,6 @@ Registries make_registries() {
                                        "matches farther than this (m) are dropped", 0, std::numeric_limits<double>::infinity(), true),
                           int_param("leafSize", 64, "kd-tree leaf size (points per leaf at most)", 1, 1000)}};
   return r;
-}
-
-// Modules libpointmatcher configs carry that do not affect the registration.
-bool is_ignored_module(const std::string& name) {
-  return name == "NullInspector" || name == "NullLogger" || name == "FileLogger" || name == "PerformanceInspector" ||
-         name == "VTKFileInspector";
 }
 
 struct Ctx {
@@ -102,8 +98,22 @@ MatcherOptions make_matcher(const YAML::Node& n, const Ctx& ctx) {
   }
 }
 
-const char* const kTopLevel[] = {"readingDataPointsFilters", "referenceDataPointsFilters", "matcher", "outlierFilters",
-                                 "errorMinimizer", "transformationCheckers", "inspector", "logger"};
+// One module of `key` (inspector, logger), the default one if the key is absent.
+template <class Options>
+Options create_one(const Registry<Options>& reg, const YAML::Node& n, const Ctx& ctx) {
+  return n ? *create(reg, n, ctx) : Options{};
+}
+
+// libpointmatcher filters the reading again at each iteration with these; robicp filters it once.
+void refuse_step_filters(const YAML::Node& n, const Ctx& ctx) {
+  if (!n || n.IsNull() || (n.IsSequence() && n.size() == 0)) return;
+  ctx.fail(n, "readingStepDataPointsFilters (filters applied to the reading at every iteration) are not supported: "
+              "robicp filters the reading once; move them to readingDataPointsFilters");
+}
+
+const char* const kTopLevel[] = {"readingDataPointsFilters", "readingStepDataPointsFilters", "referenceDataPointsFilters",
+                                 "matcher", "outlierFilters", "errorMinimizer", "transformationCheckers", "inspector",
+                                 "logger"};
 }  // namespace
 
 const Registries& registries() {
@@ -154,12 +164,11 @@ Pipeline parse_pipeline(const std::string& text, const std::string& source) {
       ctx.fail(kv.first, "unknown key '" + key + "'; valid: " + valid);
     }
   }
-  for (const char* key : {"inspector", "logger"})
-    if (root[key] && !is_ignored_module(module_entry(root[key], ctx).first))
-      ctx.fail(root[key], std::string("unknown ") + key + " '" + module_entry(root[key], ctx).first + "'");
-
   const Registries& reg = registries();
   Pipeline p;
+  p.logging = create_one(reg.loggers, root["logger"], ctx);
+  p.inspection = create_one(reg.inspectors, root["inspector"], ctx);
+  refuse_step_filters(root["readingStepDataPointsFilters"], ctx);
   p.reading_filters = create_list(reg.data_filters, root["readingDataPointsFilters"], ctx);
   p.reference_filters = create_list(reg.data_filters, root["referenceDataPointsFilters"], ctx);
   if (root["matcher"]) p.matcher = make_matcher(root["matcher"], ctx);

@@ -12,6 +12,8 @@ struct Registries {
   Registry<ErrorMinimizer> error_minimizers{"error minimizer"};
   Registry<TransformationChecker> checkers{"transformation checker"};
   ModuleSpec matcher;  // KDTreeMatcher
+  Registry<Inspection> inspectors{"inspector"};
+  Registry<Logging> loggers{"logger"};
 };
 // Every module robicp knows, with parameters and documentation.
 const Registries& registries();

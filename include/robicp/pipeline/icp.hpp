@@ -12,6 +12,7 @@
 #include "robicp/matching/kdtree.hpp"
 #include "robicp/minimizers/error_minimizer.hpp"
 #include "robicp/outliers/outlier_filter.hpp"
+#include "robicp/pipeline/reporting.hpp"
 
 namespace robicp {
 
@@ -29,6 +30,8 @@ struct Pipeline {
   std::vector<std::shared_ptr<const OutlierFilter>> outlier_filters;
   std::shared_ptr<const ErrorMinimizer> minimizer;
   std::vector<std::shared_ptr<const TransformationChecker>> checkers;
+  Inspection inspection;  // the config's inspector: and logger:, for the command's output; the loop ignores them
+  Logging logging;
 };
 
 enum class Status { Converged, MaxIterations, Failed };
