@@ -188,7 +188,10 @@ TEST(BoundTransformationChecker, FailsOnATooLargeTranslationSayingByHowMuch) {
   const BoundTransformationChecker c(1.0, 1.0);
   const Eigen::Isometry3d initial = make_T({0, 1, 0}, 0.7, {10, -4, 2});
   Trace run(c, initial);
-  EXPECT_EQ(run.step(make_T({0, 0, 1}, 0.5, {0.6, 0, 0})), CheckStatus::Continue);  // within both bounds
+  // Within both bounds: the motion since the start (applied after it, as the loop does) turns 0.5 rad and moves
+  // 0.6 m, although the start's own translation turns with it.
+  run.T = make_T({0, 0, 1}, 0.5, {0.6, 0, 0}) * initial;
+  EXPECT_EQ(c.check(initial, run.T, run.state), CheckStatus::Continue);
   run.T = make_T({0, 0, 1}, 0, {1.5, 0, 0}) * initial;  // 1.5 m away
   EXPECT_EQ(c.check(initial, run.T, run.state), CheckStatus::Failed);
   EXPECT_NE(run.state.message.find("maxTranslationNorm"), std::string::npos) << run.state.message;

@@ -19,8 +19,8 @@ std::string excess(const char* what, double value, const char* bound, double lim
 ModuleSpec BoundTransformationChecker::spec() {
   return {"BoundTransformationChecker",
           "Fails the registration when the estimate moves beyond bounds from the initial estimate",
-          {double_param("maxRotationNorm", 1, "Maximum rotation angle from the initial estimate (rad)", 0),
-           double_param("maxTranslationNorm", 1, "Maximum translation norm from the initial estimate (m)", 0)}};
+          {double_param("maxRotationNorm", 1, "Maximum rotation angle of the motion since the initial estimate (rad)", 0),
+           double_param("maxTranslationNorm", 1, "Maximum translation norm of the motion since the initial estimate (m)", 0)}};
 }
 
 std::unique_ptr<TransformationChecker> BoundTransformationChecker::create(const Params& p) {
@@ -35,7 +35,8 @@ CheckStatus BoundTransformationChecker::check(const Eigen::Isometry3d& previous,
     return CheckStatus::Failed;
   }
   const double rot = rotation_change(state.initial, current);
-  const double trans = translation_change(state.initial, current);
+  // The motion since the start, as libpointmatcher bounds it (its T_iter: the reading already moved by the start).
+  const double trans = (current * state.initial.inverse()).translation().norm();
   std::string msg;
   if (rot > max_rot_) msg = excess("rotation", rot, "maxRotationNorm", max_rot_, "rad");
   if (trans > max_trans_)
