@@ -53,7 +53,7 @@ for name in $configs; do
     if timed "$ROBICP" register -r "$reference" -p "$reading" -c "$config" -o "$tmp/robicp.txt"; then
       r_ms+=("$(cat "$tmp/ms")")
     else
-      r_ok=0 r_why=$(grep -m1 -iE 'error|fail' "$tmp/out" | tr '|' '/' | cut -c1-120)
+      r_ok=0 r_why=$(grep -m1 -iE 'error|fail' "$tmp/out" | sed -E 's/.*\.yaml:[0-9]+: //; s/; valid:.*//' | tr '|' '/')
     fi
     if [[ -n $PMICP ]]; then
       if timed "$PMICP" --config "$config" --isTransfoSaved 1 --output "$tmp/lpm" "$reference" "$reading"; then
