@@ -8,7 +8,8 @@
 #
 # usage: bench/libpointmatcher/suite.sh            (from the repository root, after building robicp_cli)
 # environment: ROBICP (build/robicp), DATA (../shared/data/libpointmatcher), PMICP (/work/peers/build/libpointmatcher/examples/pmicp;
-#              skipped if absent), RUNS (5), CPU (1), CONFIGS (space-separated names; default: all)
+#              skipped if absent), RUNS (5), CPU (1), CLOCK (wall, or cpu: user + system time, steadier on a
+#              busy machine), CONFIGS (space-separated names; default: all)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 ROBICP=${ROBICP:-build/robicp}
@@ -16,6 +17,7 @@ DATA=${DATA:-../shared/data/libpointmatcher}
 PMICP=${PMICP:-/work/peers/build/libpointmatcher/examples/pmicp}
 RUNS=${RUNS:-5}
 CPU=${CPU:-1}
+CLOCK=${CLOCK:-wall}
 suite=$DATA/icp_data
 reference=$DATA/outdoor-cloud.00000.vtk
 reading=$DATA/outdoor-cloud.00001.vtk
@@ -23,13 +25,12 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 [[ -x $PMICP ]] || PMICP=""
 
-# Milliseconds of one pinned run of "$@"; its stdout and stderr go to $tmp/out; returns its exit code.
+# Milliseconds of one pinned run of "$@" (wall, or user + system with CLOCK=cpu); its output goes to $tmp/out;
+# returns its exit code.
 timed() {
-  local t0 t1 rc=0
-  t0=$(date +%s%N)
-  taskset -c "$CPU" "$@" >"$tmp/out" 2>&1 || rc=$?
-  t1=$(date +%s%N)
-  echo $(((t1 - t0) / 1000000)) >"$tmp/ms"
+  local rc=0 t
+  t=$({ TIMEFORMAT='%3R %3U %3S'; time taskset -c "$CPU" "$@" >"$tmp/out" 2>&1; } 2>&1) || rc=$?
+  awk -v clock="$CLOCK" '{ printf "%d\n", 1000 * (clock == "cpu" ? $2 + $3 : $1) + 0.5 }' <<<"$t" >"$tmp/ms"
   return $rc
 }
 
