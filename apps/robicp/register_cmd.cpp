@@ -1,8 +1,11 @@
 // `robicp register`: align a reading onto a reference and print the transform.
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.hpp"
 #include "robicp/io/io.hpp"
@@ -20,19 +23,75 @@ struct RegisterOptions {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// The registration's stages, after the pipeline's loading and the reading of both clouds.
-void print_times(const StageTimes& t, double load_pipeline, double read_clouds) {
-  std::printf("time (ms): pipeline %.1f, reading clouds %.1f, filter reading %.1f, filter reference %.1f, "
-              "kd-tree %.1f, matching %.1f, outliers %.1f, minimization %.1f, checking %.2f, total %.1f\n",
-              1e3 * load_pipeline, 1e3 * read_clouds, 1e3 * t.filter_reading, 1e3 * t.filter_reference,
-              1e3 * t.kdtree, 1e3 * t.matching, 1e3 * t.outliers,
-              1e3 * t.minimization, 1e3 * t.checking, 1e3 * t.total);
+// The command's steps before the registration (loading the pipeline, reading both clouds), then its stages.
+struct CommandTimes {
+  double load_pipeline = 0, read_clouds = 0;
+  StageTimes stages;
+};
+
+std::string times_line(const CommandTimes& c) {
+  const StageTimes& t = c.stages;
+  char buf[500];
+  std::snprintf(buf, sizeof buf,
+                "time (ms): pipeline %.1f, reading clouds %.1f, filter reading %.1f, filter reference %.1f, "
+                "kd-tree %.1f, matching %.1f, outliers %.1f, minimization %.1f, checking %.2f, total %.1f\n",
+                1e3 * c.load_pipeline, 1e3 * c.read_clouds, 1e3 * t.filter_reading, 1e3 * t.filter_reference,
+                1e3 * t.kdtree, 1e3 * t.matching, 1e3 * t.outliers, 1e3 * t.minimization, 1e3 * t.checking,
+                1e3 * t.total);
+  return buf;
 }
 
-void print_covariance(const Matrix6d& C) {
-  std::printf("covariance (rx ry rz [rad], tx ty tz [m]; left perturbation in the reference frame):\n");
-  for (int r = 0; r < 6; ++r)
-    std::printf("%11.3e %11.3e %11.3e %11.3e %11.3e %11.3e\n", C(r, 0), C(r, 1), C(r, 2), C(r, 3), C(r, 4), C(r, 5));
+std::string covariance_text(const Matrix6d& C) {
+  std::string out = "covariance (rx ry rz [rad], tx ty tz [m]; left perturbation in the reference frame):\n";
+  char row[100];
+  for (int r = 0; r < 6; ++r) {
+    std::snprintf(row, sizeof row, "%11.3e %11.3e %11.3e %11.3e %11.3e %11.3e\n", C(r, 0), C(r, 1), C(r, 2),
+                  C(r, 3), C(r, 4), C(r, 5));
+    out += row;
+  }
+  return out;
+}
+
+void write_times_csv(const std::string& path, const StageTimes& t) {
+  std::ofstream out(path);
+  out << "stage,seconds\nfilter_reading," << t.filter_reading << "\nfilter_reference," << t.filter_reference
+      << "\nkdtree," << t.kdtree << "\nmatching," << t.matching << "\noutliers," << t.outliers << "\nminimization,"
+      << t.minimization << "\nchecking," << t.checking << "\ntotal," << t.total << "\n";
+  if (!out) std::fprintf(stderr, "warning: cannot write %s\n", path.c_str());
+}
+
+void append_to(const std::string& path, const std::string& text) {
+  if (path.empty() || text.empty()) return;
+  std::ofstream out(path, std::ios::app);
+  out << text;
+}
+
+// The report: transform, status, warnings, counts and times. Returns (report, warnings).
+std::pair<std::string, std::string> report(const Result& r, const CommandTimes& times) {
+  std::ostringstream out, warn;
+  out << "transform (reading -> reference):\n" << format_transform(r.matrix());
+  if (r.scale != 1) out << "scale: " << std::setprecision(9) << r.scale << " (the 4x4 is [scale R | t])\n";
+  if (r.covariance) out << covariance_text(*r.covariance);
+  out << "status: " << to_string(r.status) << " after " << r.iterations << " iterations"
+      << (r.message.empty() ? "" : " (" + r.message + ")") << "\n";
+  if (r.refined_at > 0) out << "coarse-to-fine scale refined after iteration " << r.refined_at << "\n";
+  if (r.degenerate) warn << "WARNING: under-constrained problem: " << r.message << "\n";
+  if (!r.ok()) warn << "registration failed: " << r.message << "\n";
+  char counts[200];
+  std::snprintf(counts, sizeof counts, "points after filters: reading %ld, reference %ld; inlier ratio %.3f\n",
+                static_cast<long>(r.reading_points), static_cast<long>(r.reference_points), r.inlier_ratio);
+  return {out.str() + (r.degenerate ? warn.str() : "") + counts + times_line(times), warn.str()};
+}
+
+// The config's inspector: and logger: (libpointmatcher's), as copies of the report and the times.
+void inspect_and_log(const Pipeline& p, const CommandTimes& times, const std::string& text,
+                     const std::string& warnings) {
+  if (p.inspection.times_to_stderr) std::fputs(times_line(times).c_str(), stderr);
+  if (!p.inspection.stats_file.empty()) write_times_csv(p.inspection.stats_file, times.stages);
+  if (p.inspection.dumps_iterations)
+    std::fputs("note: VTKFileInspector: robicp writes no per-iteration VTK files (use --aligned)\n", stderr);
+  append_to(p.logging.info_file, text);
+  append_to(p.logging.warning_file, warnings);
 }
 
 int run(const RegisterOptions& o) {
@@ -46,16 +105,10 @@ int run(const RegisterOptions& o) {
   const Eigen::Isometry3d initial = o.initial.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.initial);
   const Result r = icp(reading, reference, initial, o.seed);
 
-  std::printf("transform (reading -> reference):\n%s", format_transform(r.matrix()).c_str());
-  if (r.scale != 1) std::printf("scale: %.9g (the 4x4 is [scale R | t])\n", r.scale);
-  if (r.covariance) print_covariance(*r.covariance);
-  std::printf("status: %s after %d iterations%s%s\n", to_string(r.status), r.iterations,
-              r.message.empty() ? "" : " (", r.message.empty() ? "" : (r.message + ")").c_str());
-  if (r.refined_at > 0) std::printf("coarse-to-fine scale refined after iteration %d\n", r.refined_at);
-  if (r.degenerate) std::printf("WARNING: under-constrained problem: %s\n", r.message.c_str());
-  std::printf("points after filters: reading %ld, reference %ld; inlier ratio %.3f\n",
-              static_cast<long>(r.reading_points), static_cast<long>(r.reference_points), r.inlier_ratio);
-  print_times(r.times, pipeline_seconds, read_seconds);
+  const CommandTimes times{pipeline_seconds, read_seconds, r.times};
+  const auto [text, warnings] = report(r, times);
+  std::fputs(text.c_str(), stdout);
+  inspect_and_log(icp.pipeline(), times, text, warnings);
   if (!o.output.empty()) write_transform(o.output, r.matrix());
   if (!o.aligned.empty()) {
     PointCloud moved = reading;
