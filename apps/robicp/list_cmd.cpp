@@ -38,7 +38,7 @@ void print_markdown() {
   const Registries& r = registries();
   std::printf("| module | YAML section | what it does |\n|---|---|---|\n");
   markdown_rows(r.data_filters.modules(), "readingDataPointsFilters, referenceDataPointsFilters");
-  markdown_rows({r.matcher}, "matcher");
+  markdown_rows(r.matchers, "matcher");
   markdown_rows(r.outlier_filters.modules(), "outlierFilters");
   markdown_rows(r.error_minimizers.modules(), "errorMinimizer");
   markdown_rows(r.checkers.modules(), "transformationCheckers");
