@@ -20,8 +20,7 @@ Eigen::Isometry3d make_T(const Eigen::Vector3d& axis, double angle, const Eigen:
   return T;
 }
 
-// Feeds `current = previous * step` (a motion in the estimate's own frame) to the checker, counting
-// iterations as the ICP loop does.
+// Feeds `current = step * previous` to the checker, composing and counting iterations as the ICP loop does.
 struct Trace {
   const TransformationChecker& checker;
   CheckerState state;
@@ -32,7 +31,7 @@ struct Trace {
   }
   CheckStatus step(const Eigen::Isometry3d& delta) {
     const Eigen::Isometry3d previous = T;
-    T = T * delta;
+    T = delta * T;
     ++state.iteration;
     return checker.check(previous, T, state);
   }

@@ -24,12 +24,13 @@ reading=$DATA/outdoor-cloud.00001.vtk
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 [[ -x $PMICP ]] || PMICP=""
+taskset -cp "$CPU" $$ >/dev/null  # this shell and every command it starts on one core (no taskset start-up timed)
 
 # Milliseconds of one pinned run of "$@" (wall, or user + system with CLOCK=cpu); its output goes to $tmp/out;
 # returns its exit code.
 timed() {
   local rc=0 t
-  t=$({ TIMEFORMAT='%3R %3U %3S'; time taskset -c "$CPU" "$@" >"$tmp/out" 2>&1; } 2>&1) || rc=$?
+  t=$({ TIMEFORMAT='%3R %3U %3S'; time "$@" >"$tmp/out" 2>&1; } 2>&1) || rc=$?
   awk -v clock="$CLOCK" '{ printf "%d\n", 1000 * (clock == "cpu" ? $2 + $3 : $1) + 0.5 }' <<<"$t" >"$tmp/ms"
   return $rc
 }

@@ -26,7 +26,12 @@ CheckStatus DifferentialTransformationChecker::check(const Eigen::Isometry3d& pr
     state.message = "the estimate is not finite";
     return CheckStatus::Failed;
   }
-  state.deltas.push({rotation_change(previous, current), translation_change(previous, current)}, smooth_);
+  // Translations of the motion since the start, T T0^-1, as libpointmatcher's loop sees them (it moves the reading by
+  // the initial estimate first); the rotation change is the same either way.
+  const Eigen::Isometry3d start_inverse = state.initial.inverse();
+  state.deltas.push({rotation_change(previous, current),
+                     translation_change(previous * start_inverse, current * start_inverse)},
+                    smooth_);
   if (state.deltas.size() < smooth_) return CheckStatus::Continue;
   const Eigen::Vector2d mean = state.deltas.mean();
   if (!(mean.x() < min_rot_ && mean.y() < min_trans_)) return CheckStatus::Continue;

@@ -14,9 +14,9 @@ class DifferentialTransformationChecker : public TransformationChecker {
   static std::unique_ptr<TransformationChecker> create(const Params& params);
 
   std::string name() const override { return "DifferentialTransformationChecker"; }
-  // Pushes (angle of previous^-1 current, |t_current - t_previous|) into state.deltas, a window of the last
-  // smoothLength; Converged once it is full and its means are both strictly below minDiffRotErr and
-  // minDiffTransErr.
+  // Pushes (angle of previous^-1 current, the change of the translation of the motion since the start,
+  // T state.initial^-1, as libpointmatcher measures it) into state.deltas, a window of the last smoothLength;
+  // Converged once it is full and its means are both strictly below minDiffRotErr and minDiffTransErr.
   CheckStatus check(const Eigen::Isometry3d& previous, const Eigen::Isometry3d& current,
                     CheckerState& state) const override;
   // Empties the window: smoothLength more iterations before it can converge.

@@ -17,7 +17,7 @@ Eigen::Index floor_count(double x);
 // Number of matches a trim at overlap ratio f in (0, 1] keeps among n: ceil(f n), clamped to [1, n].
 // (libpointmatcher's TrimmedDistOutlierFilter keeps the values <= the element of rank floor(f n),
 // i.e. floor(f n) + 1 of them when f < 1: the same count except when f n is an integer, where it keeps
-// one more. We keep exactly the fraction f, the f-quantile P_f of Table I in its usual sense.)
+// one more. robicp keeps exactly the fraction f, the f-quantile P_f of Table I in its usual sense.)
 Eigen::Index trim_count(double ratio, Eigen::Index n);
 
 // Trimmed: P_f, the trim_count(f, n)-th smallest distance.
