@@ -24,24 +24,11 @@ using namespace robicp;
 
 namespace {
 
+using test::cloud_of;
+using test::ids_of;
+
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 const double kPi = 3.14159265358979323846;
-
-PointCloud cloud_of(const std::vector<Eigen::Vector3f>& pts) {
-  PointCloud c;
-  c.points.resize(3, static_cast<Index>(pts.size()));
-  for (size_t i = 0; i < pts.size(); ++i) c.points.col(static_cast<Index>(i)) = pts[i];
-  Eigen::MatrixXf id(1, c.size());
-  for (Index i = 0; i < c.size(); ++i) id(0, i) = static_cast<float>(i);
-  c.set_descriptor("id", id);  // original index, to follow points through a filter
-  return c;
-}
-
-std::vector<int> ids_of(const PointCloud& c) {
-  std::vector<int> out;
-  for (Index i = 0; i < c.size(); ++i) out.push_back(static_cast<int>(c.descriptor("id")(0, i)));
-  return out;
-}
 
 PointCloud run(const DataFilter& f, PointCloud c, std::uint64_t seed = 1) {
   Rng rng(seed);

@@ -15,26 +15,14 @@
 #include "robicp/filters/sampling_surface_normal.hpp"
 #include "robicp/filters/shadow.hpp"
 #include "robicp/filters/simple_sensor_noise.hpp"
+#include "support/test_support.hpp"
 
 using namespace robicp;
 
 namespace {
 
-PointCloud cloud_of(const std::vector<Eigen::Vector3f>& pts) {
-  PointCloud c;
-  c.points.resize(3, static_cast<Index>(pts.size()));
-  for (size_t i = 0; i < pts.size(); ++i) c.points.col(static_cast<Index>(i)) = pts[i];
-  Eigen::MatrixXf id(1, c.size());
-  for (Index i = 0; i < c.size(); ++i) id(0, i) = static_cast<float>(i);
-  c.set_descriptor("id", id);
-  return c;
-}
-
-std::vector<int> ids_of(const PointCloud& c) {
-  std::vector<int> out;
-  for (Index i = 0; i < c.size(); ++i) out.push_back(static_cast<int>(c.descriptor("id")(0, i)));
-  return out;
-}
+using test::cloud_of;
+using test::ids_of;
 
 void run(const DataFilter& f, PointCloud& c, std::uint64_t seed = 1) {
   Rng rng(seed);

@@ -83,4 +83,20 @@ Eigen::Isometry3d random_transform(std::uint64_t seed, double max_translation, d
   return random_perturbation(seed, max_translation, max_angle_deg);
 }
 
+PointCloud cloud_of(const std::vector<Eigen::Vector3f>& points) {
+  PointCloud c;
+  c.points.resize(3, static_cast<Index>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i) c.points.col(static_cast<Index>(i)) = points[i];
+  Eigen::MatrixXf id(1, c.size());
+  for (Index i = 0; i < c.size(); ++i) id(0, i) = static_cast<float>(i);
+  c.set_descriptor("id", id);
+  return c;
+}
+
+std::vector<int> ids_of(const PointCloud& cloud) {
+  std::vector<int> out;
+  for (Index i = 0; i < cloud.size(); ++i) out.push_back(static_cast<int>(cloud.descriptor("id")(0, i)));
+  return out;
+}
+
 }  // namespace robicp::test

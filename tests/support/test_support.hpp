@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "robicp/cloud.hpp"
 #include "robicp/datasets/perturbation.hpp"  // translation_error, rotation_error: the study's own measures
@@ -15,6 +16,11 @@ std::string data_path(const std::string& name);
 std::string temp_dir();
 // A path in temp_dir() with no file there (nor SQLite's -wal/-shm companions).
 std::string fresh_path(const std::string& name);
+
+// A cloud of the given points with descriptor "id" = each point's index, to follow points through a filter.
+PointCloud cloud_of(const std::vector<Eigen::Vector3f>& points);
+// The "id" descriptor of cloud_of, in the cloud's order.
+std::vector<int> ids_of(const PointCloud& cloud);
 
 // A closed room (floor, ceiling, 4 walls) with a box and a pillar inside, about 8 x 6 x 3 m, `n` points
 // sampled uniformly on its surfaces, exact normals, seeded. Well constrained for point-to-plane.
