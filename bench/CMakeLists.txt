@@ -10,3 +10,15 @@ option(ROBICP_BUILD_PEERS "Build bench/peers: robicp vs Open3D vs PCL" OFF)
 if(ROBICP_BUILD_PEERS)
   add_subdirectory(peers)
 endif()
+
+# Module by module against libpointmatcher (bench/libpointmatcher/bench_modules.cpp), built only when
+# ROBICP_LIBPOINTMATCHER_DIR names a directory with libpointmatcherConfig.cmake (its build or install tree).
+set(ROBICP_LIBPOINTMATCHER_DIR "" CACHE PATH "Directory with libpointmatcherConfig.cmake: builds bench_modules")
+if(ROBICP_LIBPOINTMATCHER_DIR)
+  # A build tree of libpointmatcher remembers where its libnabo is.
+  if(NOT libnabo_DIR AND EXISTS "${ROBICP_LIBPOINTMATCHER_DIR}/CMakeCache.txt")
+    load_cache("${ROBICP_LIBPOINTMATCHER_DIR}" READ_WITH_PREFIX LPM_ libnabo_DIR)
+    set(libnabo_DIR "${LPM_libnabo_DIR}" CACHE PATH "libnabo's CMake config directory")
+  endif()
+  add_subdirectory(libpointmatcher)
+endif()
