@@ -181,8 +181,11 @@ Row bench_outlier(const std::string& name, const Raw& raw, const Scene& s) {
     robicp::OutlierState state;
     Eigen::ArrayXf w;
     PM::OutlierWeights wl;
+    // A first iteration's state each run, but its scratch buffer kept, as the ICP loop keeps it.
     Timed t{[&] {
+              std::vector<float> scratch = std::move(state.scratch);
               state = robicp::OutlierState{};
+              state.scratch = std::move(scratch);
               state.point_to_point = &s.errors;
               if (fr->match_needs().any()) state.matches = &view;
               w.setOnes(s.errors.size());
