@@ -37,22 +37,39 @@ std::vector<Key> voxel_keys(const Matrix3Xf& pts, const Eigen::Vector3d& size, c
   return keys;
 }
 
+std::uint64_t hash_key(const Key& k) {
+  std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull;
+  h ^= static_cast<std::uint64_t>(k[1]) * 0xC2B2AE3D27D4EB4Full;
+  h ^= static_cast<std::uint64_t>(k[2]) * 0x165667B19E3779F9ull;
+  return h ^ (h >> 29);
+}
+
+// Groups in order of first appearance through an open-addressing table of the keys, then a counting sort of
+// the points by group: O(n), no comparison sort.
 Groups group(const std::vector<Key>& keys) {
-  std::vector<Index> order(keys.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<Index>(i);
-  // Ties broken by index: the result depends on the points only, not on sort internals or addresses.
-  std::sort(order.begin(), order.end(),
-            [&](Index a, Index b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
-  std::vector<size_t> runs;  // starts of runs of one key in `order`
-  for (size_t i = 0; i < order.size(); ++i)
-    if (i == 0 || keys[order[i]] != keys[order[i - 1]]) runs.push_back(i);
-  std::sort(runs.begin(), runs.end(), [&](size_t a, size_t b) { return order[a] < order[b]; });
-  Groups g;
-  for (size_t s : runs) {
-    g.begin.push_back(g.members.size());
-    for (size_t i = s; i < order.size() && keys[order[i]] == keys[order[s]]; ++i) g.members.push_back(order[i]);
+  const size_t n = keys.size();
+  size_t cap = 16;
+  while (cap < 2 * n) cap *= 2;
+  std::vector<Index> slot(cap, -1);  // group id of the key hashed there
+  std::vector<Index> of(n);          // group of point i
+  std::vector<Index> firsts;         // first point of each group
+  for (size_t i = 0; i < n; ++i) {
+    size_t h = hash_key(keys[i]) & (cap - 1);
+    while (slot[h] >= 0 && keys[static_cast<size_t>(firsts[static_cast<size_t>(slot[h])])] != keys[i])
+      h = (h + 1) & (cap - 1);
+    if (slot[h] < 0) {
+      slot[h] = static_cast<Index>(firsts.size());
+      firsts.push_back(static_cast<Index>(i));
+    }
+    of[i] = slot[h];
   }
-  g.begin.push_back(g.members.size());
+  Groups g;
+  g.begin.assign(firsts.size() + 1, 0);
+  for (size_t i = 0; i < n; ++i) ++g.begin[static_cast<size_t>(of[i]) + 1];
+  for (size_t c = 0; c < firsts.size(); ++c) g.begin[c + 1] += g.begin[c];
+  std::vector<size_t> next(g.begin.begin(), g.begin.end() - 1);
+  g.members.resize(n);
+  for (size_t i = 0; i < n; ++i) g.members[next[static_cast<size_t>(of[i])]++] = static_cast<Index>(i);
   return g;
 }
 
@@ -60,14 +77,15 @@ Groups group(const std::vector<Key>& keys) {
 template <class M>
 M reduce(const M& m, const Groups& g, bool average) {
   M out(m.rows(), g.count());
+  Eigen::Matrix<double, M::RowsAtCompileTime, 1> sum(m.rows());  // one buffer for every group
   for (Index c = 0; c < g.count(); ++c) {
     if (!average) {
       out.col(c) = m.col(g.first(c));
       continue;
     }
-    Eigen::VectorXd sum = Eigen::VectorXd::Zero(m.rows());
+    sum.setZero();
     for (size_t j = g.begin[c]; j < g.begin[c + 1]; ++j) sum += m.col(g.members[j]).template cast<double>();
-    out.col(c) = (sum / static_cast<double>(g.begin[c + 1] - g.begin[c])).cast<float>();
+    out.col(c) = (sum / static_cast<double>(g.begin[c + 1] - g.begin[c])).template cast<float>();
   }
   return out;
 }
