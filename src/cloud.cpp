@@ -17,10 +17,24 @@ void PointCloud::set_descriptor(const std::string& name, Eigen::MatrixXf values)
   descriptors[name] = std::move(values);
 }
 
+// Column j of `out` = column keep[j] of `in`, R floats each (R fixed: the copy unrolls).
+template <int R>
+static void gather_columns(const float* in, const std::vector<Index>& keep, float* out) {
+  for (size_t j = 0; j < keep.size(); ++j)
+    for (int r = 0; r < R; ++r) out[j * R + r] = in[keep[j] * R + r];
+}
+
 template <typename M>
 static M select_columns(const M& m, const std::vector<Index>& keep) {
   M out(m.rows(), static_cast<Index>(keep.size()));
-  for (size_t j = 0; j < keep.size(); ++j) out.col(static_cast<Index>(j)) = m.col(keep[j]);
+  // The common row counts (densities, normals, eigVectors) without a per-column loop of unknown length.
+  switch (m.rows()) {
+    case 1: gather_columns<1>(m.data(), keep, out.data()); break;
+    case 3: gather_columns<3>(m.data(), keep, out.data()); break;
+    case 9: gather_columns<9>(m.data(), keep, out.data()); break;
+    default:
+      for (size_t j = 0; j < keep.size(); ++j) out.col(static_cast<Index>(j)) = m.col(keep[j]);
+  }
   return out;
 }
 
