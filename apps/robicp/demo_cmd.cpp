@@ -98,7 +98,7 @@ std::vector<DemoRow> register_all(const DemoPair& pair, const Eigen::Isometry3d&
   for (const std::string& name : paper_filter_names()) {
     DemoRow r;
     r.filter = name;
-    r.parameter = report::paper_parameter(name);  // Table III, "All"
+    r.parameter = paper_parameter(name);  // Table III, "All"
     const PaperFilter f = paper_filter(name, std::isnan(r.parameter) ? 1.0 : r.parameter);
     Pipeline p = base;
     p.outlier_filters = {registries().outlier_filters.create(f.module, f.params)};

@@ -169,6 +169,28 @@ Eigen::ArrayXf own_max_dist2(const PointCloud& reading, const std::string& field
   return d2;
 }
 
+// What the observer is shown of an iteration: the estimate uncentred, the pairs in the reading's own order.
+struct Estimate {
+  int iteration;
+  const Eigen::Isometry3d& T;  // centred
+  double scale;
+};
+void show_iteration(const IterationObserver& observer, const Registration& reg, const PointCloud& reading,
+                    const std::vector<Index>& order, const Reference& ref, const Estimate& e) {
+  std::vector<int> reading_ids(reg.reading_ids().size());
+  for (size_t j = 0; j < reading_ids.size(); ++j)
+    reading_ids[j] = static_cast<int>(order[static_cast<size_t>(reg.reading_ids()[j])]);
+  IterationView view;
+  view.iteration = e.iteration;
+  view.transform = uncentred(e.T, e.scale, ref);
+  view.scale = e.scale;
+  view.reading = &reading;
+  view.reading_ids = &reading_ids;
+  view.reference_ids = &reg.reference_ids();
+  view.weights = &reg.weights();
+  observer(view);
+}
+
 // Why the loop stopped, from the checkers' verdict (a degenerate minimization's message stays unless it failed).
 void stop(const Verdict& v, Result& r) {
   r.status = v.status == CheckStatus::Converged ? Status::Converged
@@ -228,7 +250,7 @@ std::shared_ptr<PreparedStart> Icp::make_start(const PointCloud& reading, const 
 
 // The ICP loop (paper Fig. 1): match, weigh, minimize Eq. 3, check, until a checker stops it.
 Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::Isometry3d& initial,
-                  const PreparedStart* start) const {
+                  const PreparedStart* start, const IterationObserver* observer) const {
   const auto t_start = Clock::now();
   Result r;
   r.reading_points = reading.size();
@@ -270,6 +292,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     const bool finite = T.matrix().allFinite();
     const Verdict v = reg.check(previous, T);  // transformation checking (Table II), on the rigid part
     if (!finite) scale = previous_scale;       // check() undid T
+    if (observer) show_iteration(*observer, reg, reading, (own ? *own : *start).order, ref, {it, T, scale});
     if (v.status == CheckStatus::Continue) continue;
     if (v.status == CheckStatus::Converged && !v.capped && reg.refine()) {  // coarse to fine: s afresh (Sec. III-C)
       r.refined_at = it + 1;
@@ -288,16 +311,25 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
   return r;
 }
 
-Result Icp::operator()(const PointCloud& reading, const PointCloud& reference, const Eigen::Isometry3d& initial,
-                       std::uint64_t seed) const {
-  const auto ref = prepare_reference(reference, derive_seed(seed, 1));
+std::uint64_t Icp::reference_seed(std::uint64_t seed) { return derive_seed(seed, 1); }
+
+Result Icp::register_reading(const PointCloud& reading, const Reference& ref, const Eigen::Isometry3d& initial,
+                             std::uint64_t seed, const IterationObserver* observer) const {
   double reading_seconds = 0;
   const PointCloud filtered = filter_reading(reading, derive_seed(seed, 2), &reading_seconds);
-  Result r = align(filtered, *ref, initial);
+  Result r = align(filtered, ref, initial, nullptr, observer);
   r.times.filter_reading = reading_seconds;
+  r.times.total += reading_seconds;
+  return r;
+}
+
+Result Icp::operator()(const PointCloud& reading, const PointCloud& reference, const Eigen::Isometry3d& initial,
+                       std::uint64_t seed) const {
+  const auto ref = prepare_reference(reference, reference_seed(seed));
+  Result r = register_reading(reading, *ref, initial, seed);
   r.times.filter_reference = ref->filter_seconds;
   r.times.kdtree = ref->kdtree_seconds;
-  r.times.total += reading_seconds + ref->filter_seconds + ref->kdtree_seconds;
+  r.times.total += ref->filter_seconds + ref->kdtree_seconds;
   return r;
 }
 

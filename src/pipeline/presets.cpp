@@ -3,8 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "robicp/error.hpp"
+#include "robicp/pipeline/config.hpp"
 
 namespace robicp {
 
@@ -58,6 +60,22 @@ PaperFilter paper_filter(const std::string& name, double parameter) {
   std::string valid;
   for (const auto& n : paper_filter_names()) valid += (valid.empty() ? "" : ", ") + n;
   throw ConfigError("unknown paper outlier filter '" + name + "'; valid: " + valid + ", Median");
+}
+
+double paper_parameter(const std::string& name) {
+  static const std::map<std::string, double> all = {  // Table III, "All" column
+      {"Huber MAD", 0.33}, {"Cauchy", 0.20},  {"Cauchy MAD", 0.80}, {"Cauchy Berg", 0.01},
+      {"SC MAD", 1.00},    {"GM MAD", 4.52},  {"Welsch MAD", 1.59}, {"Tukey MAD", 3.18},
+      {"Student", 0.16},   {"Max. Dist.", 0.40}, {"Trim", 0.68},  {"Var. Trim.", 1.91}};
+  const auto it = all.find(name);
+  return it == all.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+}
+
+Pipeline paper_pipeline(Pipeline base, const std::string& name, double parameter) {
+  if (std::isnan(parameter)) parameter = paper_parameter(name);
+  const PaperFilter f = paper_filter(name, std::isnan(parameter) ? 1.0 : parameter);  // 1: ignored (L1, L2)
+  base.outlier_filters = {registries().outlier_filters.create(f.module, f.params)};
+  return base;
 }
 
 }  // namespace robicp

@@ -43,6 +43,10 @@ class Registration {
   std::optional<Matrix6d> covariance(const MinimizerResult& step);
   Verdict check(const Eigen::Isometry3d& previous, Eigen::Isometry3d& T);
   bool refine();
+  // The last iteration's pairs (reading ids in loop order) and their weights.
+  const std::vector<int>& reading_ids() const { return reading_ids_; }
+  const std::vector<int>& reference_ids() const { return reference_ids_; }
+  const Eigen::ArrayXf& weights() const { return weights_; }
 
  private:
   void collect_pairs();

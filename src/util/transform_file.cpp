@@ -39,21 +39,22 @@ Eigen::Isometry3d read_transform(const std::string& path) {
   return T;
 }
 
-std::string format_transform(const Eigen::Matrix4d& M) {
+std::string format_transform(const Eigen::Matrix4d& M, int digits) {
   std::string out;
   char buf[160];
   for (int r = 0; r < 4; ++r) {
-    std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g %.9g\n", M(r, 0), M(r, 1), M(r, 2), M(r, 3));
+    std::snprintf(buf, sizeof buf, "%.*g %.*g %.*g %.*g\n", digits, M(r, 0), digits, M(r, 1), digits, M(r, 2), digits,
+                  M(r, 3));
     out += buf;
   }
   return out;
 }
 
-std::string format_transform(const Eigen::Isometry3d& T) { return format_transform(T.matrix()); }
+std::string format_transform(const Eigen::Isometry3d& T, int digits) { return format_transform(T.matrix(), digits); }
 
 void write_transform(const std::string& path, const Eigen::Matrix4d& M) {
   std::ofstream out(path);
-  out << format_transform(M);
+  out << format_transform(M, 17);  // reads back exactly
   if (!out) throw FileError(path, "", "cannot write");
 }
 

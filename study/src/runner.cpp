@@ -39,10 +39,8 @@ std::vector<std::unique_ptr<Icp>> make_icps(const Plan& plan) {
   const Pipeline base = plan.options().config.empty() ? default_pipeline() : load_pipeline(plan.options().config);
   std::vector<std::unique_ptr<Icp>> icps;
   for (const FilterConfig& c : plan.configs()) {
-    const PaperFilter f = paper_filter(c.filter, std::isnan(c.parameter) ? 1.0 : c.parameter);
-    Pipeline p = base;
-    p.outlier_filters = {registries().outlier_filters.create(f.module, f.params)};
-    icps.push_back(std::make_unique<Icp>(std::move(p)));
+    const double p = std::isnan(c.parameter) ? 1.0 : c.parameter;  // NaN: a filter without parameter (L1, L2)
+    icps.push_back(std::make_unique<Icp>(paper_pipeline(base, c.filter, p)));
   }
   return icps;
 }

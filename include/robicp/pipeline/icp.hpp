@@ -14,6 +14,7 @@
 #include "robicp/matching/matcher.hpp"
 #include "robicp/minimizers/error_minimizer.hpp"
 #include "robicp/outliers/outlier_filter.hpp"
+#include "robicp/pipeline/observer.hpp"
 #include "robicp/pipeline/reporting.hpp"
 
 namespace robicp {
@@ -93,15 +94,23 @@ class Icp {
   // Thread-safe: many alignments may run at once on one Icp and one Reference.
   // `start`, if given, is prepare_start's result for the same reading, reference, initial and matcher (checked:
   // robicp::Error otherwise): the same result as without it, minus the first search.
+  // `observer`, if given, sees every iteration (IterationView).
   Result align(const PointCloud& filtered_reading, const Reference& reference,
-               const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(),
-               const PreparedStart* start = nullptr) const;
+               const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), const PreparedStart* start = nullptr,
+               const IterationObserver* observer = nullptr) const;
   // Prepares `initial` for any number of align calls on this reading and reference (see PreparedStart).
   std::shared_ptr<const PreparedStart> prepare_start(const PointCloud& filtered_reading, const Reference& reference,
                                                      const Eigen::Isometry3d& initial) const;
+  // Filters the reading and aligns it on a prepared reference; the times include the reading's filters.
+  // With the same seed, the registration operator() does after preparing the reference with reference_seed.
+  Result register_reading(const PointCloud& reading, const Reference& reference,
+                          const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1,
+                          const IterationObserver* observer = nullptr) const;
   // All of it: filters both clouds, builds the tree, aligns.
   Result operator()(const PointCloud& reading, const PointCloud& reference,
                     const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1) const;
+  // The seed operator() gives prepare_reference for its own seed.
+  static std::uint64_t reference_seed(std::uint64_t seed);
 
  private:
   std::shared_ptr<PreparedStart> make_start(const PointCloud& filtered_reading, const Reference& reference,

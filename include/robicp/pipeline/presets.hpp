@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "robicp/pipeline/icp.hpp"
+
 namespace robicp {
 
 struct PaperFilter {
@@ -36,5 +38,11 @@ const std::vector<std::string>& paper_filter_names();
 // Throws ConfigError for an unknown name (listing the valid ones). p is written with enough digits to
 // read back exactly; it is not range-checked here (Registry::create does that).
 PaperFilter paper_filter(const std::string& name, double parameter);
+// Table III's "All" parameter of a paper filter (the best median error over the three environments); NaN for
+// L1, L2, Median and unknown names.
+double paper_parameter(const std::string& name);
+// `base` with its outlier stage replaced by the paper filter `name` at `parameter` (NaN: Table III's "All").
+// Throws ConfigError for an unknown name or a parameter out of the module's range.
+Pipeline paper_pipeline(Pipeline base, const std::string& name, double parameter);
 
 }  // namespace robicp

@@ -7,10 +7,11 @@ namespace robicp {
 
 // Throws FileError naming the file and line if it does not hold a 4x4 rigid transform.
 Eigen::Isometry3d read_transform(const std::string& path);
+// Written with 17 significant digits: the numbers read back exactly.
 void write_transform(const std::string& path, const Eigen::Isometry3d& T);
-std::string format_transform(const Eigen::Isometry3d& T);
+std::string format_transform(const Eigen::Isometry3d& T, int digits = 9);
 // Any 4x4, e.g. a similarity [s R | t] (Result::matrix); same format.
 void write_transform(const std::string& path, const Eigen::Matrix4d& M);
-std::string format_transform(const Eigen::Matrix4d& M);
+std::string format_transform(const Eigen::Matrix4d& M, int digits = 9);
 
 }  // namespace robicp

@@ -60,15 +60,6 @@ double nearest(const Eigen::Matrix2Xd& points, const Eigen::Vector2d& p, int* in
   return std::sqrt(d2);
 }
 
-double paper_parameter(const std::string& f) {
-  static const std::map<std::string, double> all = {
-      {"Huber MAD", 0.33}, {"Cauchy", 0.20},  {"Cauchy MAD", 0.80}, {"Cauchy Berg", 0.01},
-      {"SC MAD", 1.00},    {"GM MAD", 4.52},  {"Welsch MAD", 1.59}, {"Tukey MAD", 3.18},
-      {"Student", 0.16},   {"Max. Dist.", 0.40}, {"Trim", 0.68},  {"Var. Trim.", 1.91}};
-  const auto it = all.find(f);
-  return it == all.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
-}
-
 Toy make_toy(std::uint64_t seed) {
   Rng rng(seed);
   Toy t;

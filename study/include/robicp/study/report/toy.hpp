@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "robicp/pipeline/presets.hpp"  // paper_parameter: the toy's parameter when the results have none
+
 namespace robicp::study::report {
 
 struct Toy {
@@ -32,9 +34,6 @@ std::function<double(double)> toy_weight(const std::string& filter, double param
 // paper Eq. 3); fills toy.final_reading.
 void register_toy(Toy& toy, const std::string& filter, double parameter, int iterations = 40);
 
-// Table III's "All" parameter of a paper filter (the paper's overall best), NaN for L1, L2 and unknown names:
-// the toy's representative parameter when the results have none.
-double paper_parameter(const std::string& filter);
 
 // Distance from p to the nearest column of `points`, and its index.
 double nearest(const Eigen::Matrix2Xd& points, const Eigen::Vector2d& p, int* index = nullptr);
