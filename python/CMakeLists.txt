@@ -39,5 +39,5 @@ if(ROBICP_BUILD_TESTS)
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_tests PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ROBICP_CLI=$<TARGET_FILE:robicp_cli>;ROBICP_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
-    TIMEOUT 600)
+    TIMEOUT 600 RUN_SERIAL TRUE)  # serial: a test times two threads against one
 endif()

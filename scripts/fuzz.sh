@@ -17,7 +17,7 @@ DATA=../shared/data
 TARGETS=(ply pcd vtk csv kitti_bin xyz config)
 SANITIZE="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CXX" \
+cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROBICP_BUILD_PYTHON=OFF -DCMAKE_CXX_COMPILER="$CXX" \
   -DCMAKE_CXX_FLAGS="$SANITIZE" -DROBICP_BUILD_FUZZ=ON \
   -DROBICP_BUILD_TESTS=OFF -DROBICP_BUILD_BENCH=OFF -DROBICP_BUILD_APPS=OFF >/dev/null
 cmake --build "$BUILD" -j"$JOBS" --target fuzz_make_seeds "${TARGETS[@]/#/fuzz_}"

@@ -16,7 +16,7 @@ namespace robicp::python {
 namespace {
 using CloudPtr = std::shared_ptr<PointCloud>;
 
-CloudPtr make_cloud(py::handle points, py::handle normals, py::handle descriptors) {
+CloudPtr make_cloud(py::object points, py::object normals, py::object descriptors) {
   auto c = std::make_shared<PointCloud>();
   c->points = to_points(points, "points");
   if (!normals.is_none()) c->normals = to_points(normals, "normals", c->size());
@@ -75,7 +75,7 @@ void bind_cloud(py::module_& m) {
       .def("copy", [](const PointCloud& c) { return std::make_shared<PointCloud>(c); }, "A deep copy.")
       .def(
           "transformed",
-          [](const PointCloud& c, py::handle T) {
+          [](const PointCloud& c, py::object T) {
             auto moved = std::make_shared<PointCloud>(c);
             moved->transform(to_transform(T, "T"));
             return moved;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "robicp/util/transform_file.hpp"
+
 namespace py = pybind11;
 
 namespace robicp::python {
@@ -82,13 +84,9 @@ Eigen::Isometry3d to_transform(py::handle obj, const std::string& what) {
   Eigen::Matrix4d M;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) M(i, j) = v(i, j);
-  const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
-  const bool rigid = M.allFinite() && (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
-                     std::abs(R.determinant() - 1) < 1e-6 && M.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1));
-  if (!rigid) throw py::value_error(what + " must be a rigid transform [R t; 0 0 0 1] with R a rotation");
-  Eigen::Isometry3d T;
-  T.matrix() = M;
-  return T;
+  const std::optional<Eigen::Isometry3d> T = rigid_transform(M);  // as the CLI reads --initial
+  if (!T) throw py::value_error(what + " must be a rigid transform [R t; 0 0 0 1] with R a rotation (within 1e-4)");
+  return *T;
 }
 
 py::array_t<double> to_numpy(const Eigen::MatrixXd& m) {

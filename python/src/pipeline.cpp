@@ -32,7 +32,7 @@ struct Registered {
 };
 
 // Text with a newline or a colon that is not an existing file is YAML; anything else a path.
-IcpPtr from_yaml(py::handle source) {
+IcpPtr from_yaml(py::object source) {
   if (py::isinstance<py::str>(source)) {
     const std::string s = source.cast<std::string>();
     const bool text = s.find('\n') != std::string::npos || (s.find(':') != std::string::npos && !std::filesystem::exists(s));
@@ -42,7 +42,7 @@ IcpPtr from_yaml(py::handle source) {
   return std::make_shared<Icp>(load_pipeline(path.string()));
 }
 
-IcpPtr paper(const std::string& filter, py::handle parameter, py::handle base) {
+IcpPtr paper(const std::string& filter, py::object parameter, py::object base) {
   const double p = parameter.is_none() ? std::numeric_limits<double>::quiet_NaN() : parameter.cast<double>();
   Pipeline start = base.is_none() ? default_pipeline() : base.cast<const Icp&>().pipeline();
   return std::make_shared<Icp>(paper_pipeline(std::move(start), filter, p));
@@ -70,7 +70,7 @@ PreparedReference prepare(const Icp& icp, std::shared_ptr<PointCloud> cloud, std
 }
 
 // The registration of `reading` on `reference` (a Cloud, or a Reference prepared by any pipeline), as the CLI's.
-Registered register_pair(const Icp& icp, py::handle reference, std::shared_ptr<PointCloud> reading, py::handle initial,
+Registered register_pair(const Icp& icp, py::object reference, std::shared_ptr<PointCloud> reading, py::object initial,
                          std::uint64_t seed, bool weights) {
   const Eigen::Isometry3d T0 = to_transform(initial, "initial");
   std::shared_ptr<const Reference> ref;
@@ -222,6 +222,8 @@ void bind_pipeline(py::module_& m) {
   bind_result(m);
   bind_reference(m);
   bind_icp(m);
+  m.def("default_config", &default_config_yaml,
+        "The YAML of Pipeline.default() (the CLI's `robicp list --default-config`): a start for own configs.");
   m.def("paper_filters", &paper_filter_names, "The 14 outlier filter names of the paper's Table III, in its order.");
   m.def("paper_parameter", [](const std::string& name) -> py::object {
     const double p = paper_parameter(name);

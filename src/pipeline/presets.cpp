@@ -6,7 +6,6 @@
 #include <limits>
 
 #include "robicp/error.hpp"
-#include "robicp/pipeline/config.hpp"
 
 namespace robicp {
 
@@ -69,13 +68,6 @@ double paper_parameter(const std::string& name) {
       {"Student", 0.16},   {"Max. Dist.", 0.40}, {"Trim", 0.68},  {"Var. Trim.", 1.91}};
   const auto it = all.find(name);
   return it == all.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
-}
-
-Pipeline paper_pipeline(Pipeline base, const std::string& name, double parameter) {
-  if (std::isnan(parameter)) parameter = paper_parameter(name);
-  const PaperFilter f = paper_filter(name, std::isnan(parameter) ? 1.0 : parameter);  // 1: ignored (L1, L2)
-  base.outlier_filters = {registries().outlier_filters.create(f.module, f.params)};
-  return base;
 }
 
 }  // namespace robicp

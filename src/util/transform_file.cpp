@@ -9,6 +9,19 @@
 
 namespace robicp {
 
+std::optional<Eigen::Isometry3d> rigid_transform(const Eigen::Matrix4d& M) {
+  const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+  if (!M.allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-4 ||
+      std::abs(R.determinant() - 1) > 1e-4 || (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9)
+    return std::nullopt;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  // Re-orthonormalize so a matrix printed with 6 digits stays a rotation.
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  T.linear() = svd.matrixU() * svd.matrixV().transpose();
+  T.translation() = M.topRightCorner<3, 1>();
+  return T;
+}
+
 Eigen::Isometry3d read_transform(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw FileError(path, "", "cannot open");
@@ -27,16 +40,9 @@ Eigen::Isometry3d read_transform(const std::string& path) {
     ++row;
   }
   if (row < 4) throw FileError(path, "line " + std::to_string(line_no), "expected 4 rows of a 4x4 matrix, found " + std::to_string(row));
-  const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
-  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-4 || std::abs(R.determinant() - 1) > 1e-4 ||
-      (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9)
-    throw FileError(path, "", "not a rigid transform (rotation part not orthonormal or last row not 0 0 0 1)");
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  // Re-orthonormalize so a matrix printed with 6 digits stays a rotation.
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  T.linear() = svd.matrixU() * svd.matrixV().transpose();
-  T.translation() = M.topRightCorner<3, 1>();
-  return T;
+  const std::optional<Eigen::Isometry3d> T = rigid_transform(M);
+  if (!T) throw FileError(path, "", "not a rigid transform (rotation part not orthonormal or last row not 0 0 0 1)");
+  return *T;
 }
 
 std::string format_transform(const Eigen::Matrix4d& M, int digits) {
