@@ -88,7 +88,8 @@ def from_open3d(cloud):
 
 def reference_transform(args, reference, reading):
     if Path(args.reference).resolve() == DEFAULT_REFERENCE and Path(args.reading).resolve() == DEFAULT_READING:
-        return np.loadtxt(DEFAULT_TRUTH), "libpointmatcher's regression transform (" + DEFAULT_TRUTH.name + ")"
+        return np.loadtxt(DEFAULT_TRUTH), (f"libpointmatcher's regression transform ({DEFAULT_TRUTH.name}), itself "
+                                           "a registration: errors of a few cm are within its uncertainty")
     result = robicp.Pipeline.default().register(reference, reading)
     return result.transform, "robicp's default pipeline from the identity (no ground truth for this pair)"
 
