@@ -5,6 +5,7 @@ registered with robicp's Cauchy MAD, Open3D's point-to-plane ICP, and Open3D's p
 robust kernel; each method's translation and rotation errors against a reference transform and its times
 are printed. The reference transform of the default pair (the outdoor scans of ../shared/data) is
 libpointmatcher's regression result; for other pairs it is robicp's registration from the identity.
+Open3D runs on one OpenMP thread, as robicp does, unless OMP_NUM_THREADS is set.
 
 Run from the project root:
     PYTHONPATH=build/python /usr/bin/python3 python/examples/open3d_compare.py
