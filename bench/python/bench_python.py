@@ -93,31 +93,10 @@ def print_overhead(samples, repeat):
 
 # --- b) robicp and Open3D --------------------------------------------------------------------------------------
 
-def rotation(axis, angle):
-    """Rodrigues: R = I + sin(a) K + (1 - cos(a)) K^2, K the cross-product matrix of the unit axis."""
-    x, y, z = axis
-    k = np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]])
-    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
-
-
-def perturbation(rng, max_translation=1.0, max_angle_deg=25.0):
-    """The paper's perturbation: translation uniform in a ball, angle uniform in [0, max] about a random axis."""
-    while True:  # rejection sampling of the unit ball
-        t = rng.uniform(-1, 1, 3)
-        if t @ t <= 1:
-            break
-    axis = rng.normal(size=3)
-    P = np.eye(4)
-    P[:3, :3] = rotation(axis / np.linalg.norm(axis), np.radians(rng.uniform(0, max_angle_deg)))
-    P[:3, 3] = t * max_translation
-    return P
-
-
 def errors(truth, T):
-    """Paper's metrics on D = truth^-1 T: |D_t| (m) and arccos((trace(D_R) - 1) / 2) (deg)."""
-    D = np.linalg.inv(truth) @ T
-    cos = np.clip((np.trace(D[:3, :3]) - 1) / 2, -1, 1)
-    return np.linalg.norm(D[:3, 3]), np.degrees(np.arccos(cos))
+    """The paper's metrics on truth^-1 T: translation (m) and rotation (deg)."""
+    dt, dtheta = robicp.transform_errors(truth, T)
+    return dt, np.degrees(dtheta)
 
 
 def load_pair(name):
@@ -184,8 +163,7 @@ def compare_on_pair(o3d, name, n_starts, seed):
     """{method: (seconds, dt m, dR deg) per start}, the methods' order rotating from start to start."""
     reference, reading = load_pair(name)
     truth, truth_source = reference_transform(name, reference, reading)
-    rng = np.random.default_rng(seed)
-    starts = [truth @ perturbation(rng) for _ in range(n_starts)]
+    starts = [truth @ robicp.random_perturbation(seed * 100003 + i) for i in range(n_starts)]
     methods = methods_for(o3d, reference, reading)
     names = list(methods)
     rows = {m: [] for m in names}

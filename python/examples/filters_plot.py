@@ -45,31 +45,10 @@ def parse_args():
     return p.parse_args()
 
 
-def rotation(axis, angle):
-    """Rodrigues: R = I + sin(a) K + (1 - cos(a)) K^2, K the cross-product matrix of the unit axis."""
-    x, y, z = axis
-    k = np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]])
-    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
-
-
-def perturbation(rng, max_translation, max_angle_deg):
-    """The paper's perturbation: translation uniform in a ball, angle uniform in [0, max] about a random axis."""
-    while True:  # rejection sampling of the unit ball
-        t = rng.uniform(-1, 1, 3)
-        if t @ t <= 1:
-            break
-    axis = rng.normal(size=3)
-    P = np.eye(4)
-    P[:3, :3] = rotation(axis / np.linalg.norm(axis), np.radians(rng.uniform(0, max_angle_deg)))
-    P[:3, 3] = t * max_translation
-    return P
-
-
 def errors(truth, T):
-    """Paper's metrics on D = truth^-1 T: |D_t| (m) and arccos((trace(D_R) - 1) / 2) (deg)."""
-    D = np.linalg.inv(truth) @ T
-    cos = np.clip((np.trace(D[:3, :3]) - 1) / 2, -1, 1)
-    return np.linalg.norm(D[:3, 3]), np.degrees(np.arccos(cos))
+    """The paper's metrics on truth^-1 T: translation (m) and rotation (deg)."""
+    dt, dtheta = robicp.transform_errors(truth, T)
+    return dt, np.degrees(dtheta)
 
 
 def reference_transform(args, reference, reading):
@@ -82,11 +61,11 @@ def reference_transform(args, reference, reading):
     return result.transform, "robicp's default pipeline from the identity (no ground truth for this pair)"
 
 
-def register_starts(pipeline, prepared, reading, starts, truth):
-    """(translation m, rotation deg, ok) per start; start i's reading subsample is seeded i + 1 for every filter."""
+def register_starts(pipeline, prepared, readings, starts, truth):
+    """(translation m, rotation deg, ok) per start, start i from its own filtered reading."""
     out = []
-    for i, start in enumerate(starts):
-        result = pipeline.register(prepared, reading, start, seed=i + 1)
+    for reading, start in zip(readings, starts):
+        result = pipeline.align(reading, prepared, start)
         out.append((*errors(truth, result.transform), result.ok))
     return np.array(out)
 
@@ -94,10 +73,12 @@ def register_starts(pipeline, prepared, reading, starts, truth):
 def run_filters(reference, reading, starts, truth, jobs):
     """Every paper filter on every start, one thread task per filter; {name: rows of register_starts}."""
     pipelines = {name: robicp.Pipeline.paper(name) for name in robicp.paper_filters()}
-    # Pipeline.paper only changes the outlier filter: one prepared reference serves all 14.
+    # Pipeline.paper only changes the outlier filter: one prepared reference and one filtered reading per start
+    # (its random subsample seeded i + 1) serve all 14.
     prepared = pipelines["L2"].prepare_reference(reference)
+    readings = [pipelines["L2"].filter_reading(reading, seed=i + 1) for i in range(len(starts))]
     with ThreadPoolExecutor(max_workers=jobs) as pool:
-        futures = {name: pool.submit(register_starts, p, prepared, reading, starts, truth)
+        futures = {name: pool.submit(register_starts, p, prepared, readings, starts, truth)
                    for name, p in pipelines.items()}
         return {name: f.result() for name, f in futures.items()}
 
@@ -134,8 +115,8 @@ def main():
     args = parse_args()
     reference, reading = robicp.read_cloud(args.reference), robicp.read_cloud(args.reading)
     truth, truth_source = reference_transform(args, reference, reading)
-    rng = np.random.default_rng(args.seed)
-    starts = [truth @ perturbation(rng, args.max_translation, args.max_angle) for _ in range(args.starts)]
+    starts = [truth @ robicp.random_perturbation(args.seed * 100003 + i, args.max_translation, args.max_angle)
+              for i in range(args.starts)]
     print(f"{args.starts} starts up to {args.max_translation} m and {args.max_angle} deg off (seed {args.seed}); "
           f"reference transform: {truth_source}")
     t = time.perf_counter()

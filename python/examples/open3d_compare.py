@@ -50,31 +50,10 @@ def parse_args():
     return p.parse_args()
 
 
-def rotation(axis, angle):
-    """Rodrigues: R = I + sin(a) K + (1 - cos(a)) K^2, K the cross-product matrix of the unit axis."""
-    x, y, z = axis
-    k = np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]])
-    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
-
-
-def perturbation(rng, max_translation, max_angle_deg):
-    """The paper's perturbation: translation uniform in a ball, angle uniform in [0, max] about a random axis."""
-    while True:  # rejection sampling of the unit ball
-        t = rng.uniform(-1, 1, 3)
-        if t @ t <= 1:
-            break
-    axis = rng.normal(size=3)
-    P = np.eye(4)
-    P[:3, :3] = rotation(axis / np.linalg.norm(axis), np.radians(rng.uniform(0, max_angle_deg)))
-    P[:3, 3] = t * max_translation
-    return P
-
-
 def errors(truth, T):
-    """Paper's metrics on D = truth^-1 T: |D_t| (m) and arccos((trace(D_R) - 1) / 2) (deg)."""
-    D = np.linalg.inv(truth) @ T
-    cos = np.clip((np.trace(D[:3, :3]) - 1) / 2, -1, 1)
-    return np.linalg.norm(D[:3, 3]), np.degrees(np.arccos(cos))
+    """The paper's metrics on truth^-1 T: translation (m) and rotation (deg)."""
+    dt, dtheta = robicp.transform_errors(truth, T)
+    return dt, np.degrees(dtheta)
 
 
 def to_open3d(points):
@@ -141,8 +120,8 @@ def main():
     source = to_open3d(robicp.read_cloud(args.reading).points)
     reference, reading = from_open3d(target), from_open3d(source)
     truth, truth_source = reference_transform(args, reference, reading)
-    rng = np.random.default_rng(args.seed)
-    starts = [truth @ perturbation(rng, args.max_translation, args.max_angle) for _ in range(args.starts)]
+    starts = [truth @ robicp.random_perturbation(args.seed * 100003 + i, args.max_translation, args.max_angle)
+              for i in range(args.starts)]
 
     kernel = KERNELS[args.kernel](k=KERNEL_K[args.kernel])
     methods = {

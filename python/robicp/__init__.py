@@ -12,10 +12,10 @@ command). Clouds and transforms are numpy arrays.
 
 robicp.study.load(db) reads a study's results database.
 """
-from ._robicp import (Cloud, ConfigError, Error, FileError, Pipeline, Reference, Result, default_config,
-                      paper_filters,
-                      paper_parameter, read_cloud, write_cloud)
+from ._robicp import (Cloud, ConfigError, Error, FileError, Pipeline, Reference, Result, __version__,
+                      default_config, paper_filters, paper_parameter, random_perturbation, read_cloud,
+                      transform_errors, write_cloud)
 from . import study
 
 __all__ = ["Cloud", "ConfigError", "Error", "FileError", "Pipeline", "Reference", "Result", "default_config", "paper_filters",
-           "paper_parameter", "read_cloud", "write_cloud", "study"]
+           "paper_parameter", "random_perturbation", "read_cloud", "transform_errors", "write_cloud", "study"]

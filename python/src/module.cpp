@@ -6,4 +6,6 @@ PYBIND11_MODULE(_robicp, m) {
   robicp::python::bind_errors(m);
   robicp::python::bind_cloud(m);
   robicp::python::bind_pipeline(m);
+  robicp::python::bind_perturbation(m);
+  m.attr("__version__") = ROBICP_VERSION;
 }

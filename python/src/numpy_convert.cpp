@@ -76,7 +76,9 @@ Eigen::MatrixXf to_descriptor(py::handle obj, const std::string& what, Index row
 
 Eigen::Isometry3d to_transform(py::handle obj, const std::string& what) {
   if (obj.is_none()) return Eigen::Isometry3d::Identity();
-  const py::array a = float_array(obj, what, "a (4, 4) array");
+  const py::array a = py::array::ensure(obj);  // any numbers: an integer identity is a transform too
+  if (!a || !(a.dtype().kind() == 'f' || a.dtype().kind() == 'i' || a.dtype().kind() == 'u'))
+    throw py::value_error(what + " must be a (4, 4) array of numbers");
   if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
     throw py::value_error(what + " must be a (4, 4) array; got shape " + shape_text(a));
   const py::array_t<double, py::array::forcecast> d(a);

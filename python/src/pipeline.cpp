@@ -69,6 +69,17 @@ PreparedReference prepare(const Icp& icp, std::shared_ptr<PointCloud> cloud, std
   return {icp.prepare_reference(*cloud, Icp::reference_seed(seed))};
 }
 
+// The observer that keeps the last iteration's pairs, weights and filtered reading in `out`.
+IterationObserver keep_last_iteration(Registered& out) {
+  return [&out](const IterationView& v) {
+    out.has_pairs = true;
+    out.reading_ids = *v.reading_ids;
+    out.reference_ids = *v.reference_ids;
+    out.weights = *v.weights;
+    if (!out.reading) out.reading = std::make_shared<PointCloud>(*v.reading);
+  };
+}
+
 // The registration of `reading` on `reference` (a Cloud, or a Reference prepared by any pipeline), as the CLI's.
 Registered register_pair(const Icp& icp, py::object reference, std::shared_ptr<PointCloud> reading, py::object initial,
                          std::uint64_t seed, bool weights) {
@@ -79,23 +90,30 @@ Registered register_pair(const Icp& icp, py::object reference, std::shared_ptr<P
   else if (py::isinstance<PointCloud>(reference)) cloud = reference.cast<std::shared_ptr<PointCloud>>();
   else throw py::type_error("reference must be a robicp.Cloud or a robicp.Reference");
   Registered out;
-  IterationObserver keep = [&out](const IterationView& v) {
-    out.has_pairs = true;
-    out.reading_ids = *v.reading_ids;
-    out.reference_ids = *v.reference_ids;
-    out.weights = *v.weights;
-    if (!out.reading) out.reading = std::make_shared<PointCloud>(*v.reading);
-  };
+  const IterationObserver keep = keep_last_iteration(out);
   py::gil_scoped_release unlocked;
-  if (cloud) {
-    ref = icp.prepare_reference(*cloud, Icp::reference_seed(seed));
-  }
+  if (cloud) ref = icp.prepare_reference(*cloud, Icp::reference_seed(seed));
   out.result = icp.register_reading(*reading, *ref, T0, seed, weights ? &keep : nullptr);
   if (cloud) {  // as Icp::operator()
     out.result.times.filter_reference = ref->filter_seconds;
     out.result.times.kdtree = ref->kdtree_seconds;
     out.result.times.total += ref->filter_seconds + ref->kdtree_seconds;
   }
+  return out;
+}
+
+std::shared_ptr<PointCloud> filter_reading(const Icp& icp, std::shared_ptr<PointCloud> reading, std::uint64_t seed) {
+  py::gil_scoped_release unlocked;
+  return std::make_shared<PointCloud>(icp.filter_reading(*reading, Icp::reading_seed(seed)));
+}
+
+Registered align(const Icp& icp, std::shared_ptr<PointCloud> filtered, const PreparedReference& reference,
+                 py::object initial, bool weights) {
+  const Eigen::Isometry3d T0 = to_transform(initial, "initial");
+  Registered out;
+  const IterationObserver keep = keep_last_iteration(out);
+  py::gil_scoped_release unlocked;
+  out.result = icp.align(*filtered, *reference.ref, T0, nullptr, weights ? &keep : nullptr);
   return out;
 }
 
@@ -195,7 +213,8 @@ void bind_reference(py::module_& m) {
 void bind_icp(py::module_& m) {
   py::class_<Icp, std::shared_ptr<Icp>>(m, "Pipeline",
                                         "An ICP pipeline: data filters, kd-tree matching, outlier filters, error\n"
-                                        "minimizer, transformation checkers (libpointmatcher's YAML names).")
+                                        "minimizer, transformation checkers (libpointmatcher's YAML names).\n"
+                                        "Immutable: one Pipeline may register in any number of threads at once.")
       .def_static("from_yaml", &from_yaml, py::arg("source"),
                   "A pipeline from a YAML file path, or from YAML text (a string with a newline or a colon).\n"
                   "ConfigError names the source, line, module and parameter and lists what is valid.")
@@ -214,6 +233,14 @@ void bind_icp(py::module_& m) {
            "reference; None: identity). `seed` seeds the random data filters: the same seed gives the CLI's\n"
            "`robicp register --seed` result bit for bit. weights=True keeps the last iteration's pairs and\n"
            "weights (Result.pairs, .weights, .reading). The GIL is released while it runs.")
+      .def("filter_reading", &filter_reading, py::arg("reading"), py::arg("seed") = 1,
+           "The reading after the pipeline's reading filters, as register(..., seed=seed) filters it: with\n"
+           "align, a sweep over many starts or pipelines filters a reading once.")
+      .def("align", &align, py::arg("filtered_reading"), py::arg("reference"), py::arg("initial") = py::none(),
+           py::kw_only(), py::arg("weights") = false,
+           "Registers a reading already filtered (filter_reading) onto a Reference from `initial`:\n"
+           "register(ref, reading, T, seed=s) == align(filter_reading(reading, s), prepare_reference(ref, s), T).\n"
+           "Raises robicp.Error if the Reference lacks normals this pipeline needs.")
       .def("__repr__", [](const Icp& icp) { return "<robicp.Pipeline " + py::repr(modules_of(icp)).cast<std::string>() + ">"; });
 }
 }  // namespace

@@ -73,7 +73,7 @@ def test_paper_parameter_out_of_range():
 
 @pytest.mark.parametrize("initial, message", [
     (np.eye(3), r"initial must be a \(4, 4\) array; got shape \(3, 3\)"),
-    (np.eye(4, dtype=np.int32), "float32 or float64; got dtype int32"),
+    (np.array([["a"] * 4] * 4), r"initial must be a \(4, 4\) array of numbers"),
     (np.diag([2.0, 1, 1, 1]), "rigid transform"),
 ])
 def test_bad_initial_raises_value_error(room_pair, initial, message):

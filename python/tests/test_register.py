@@ -140,3 +140,54 @@ def test_weights_follow_table_i_for_l2_and_cauchy(room_pair):
 def test_weights_do_not_change_the_result(outdoor):
     p = robicp.Pipeline.default()
     np.testing.assert_array_equal(p.register(*outdoor, weights=True).transform, p.register(*outdoor).transform)
+
+
+def test_filter_reading_and_align_are_register_in_two_steps(outdoor):
+    pipeline = robicp.Pipeline.paper("Cauchy MAD")
+    start = robicp.random_perturbation(5, 0.3, 5.0)
+    prepared = pipeline.prepare_reference(outdoor[0], seed=4)
+    filtered = pipeline.filter_reading(outdoor[1], seed=4)
+    assert len(filtered) < len(outdoor[1])  # RandomSampling 0.75 and MaxDensity
+    a = pipeline.align(filtered, prepared, start)
+    b = pipeline.register(outdoor[0], outdoor[1], start, seed=4)
+    np.testing.assert_array_equal(a.transform, b.transform)
+    assert a.times["filter_reading"] == 0 and a.reading_points == len(filtered)
+
+
+def test_align_on_a_reference_without_the_normals_it_needs(room_pair):
+    reference, reading, _ = room_pair
+    bare = robicp.Pipeline.from_yaml(robicp.default_config().replace("PointToPlaneErrorMinimizer",
+                                                                     "PointToPointErrorMinimizer").replace(
+        "keepNormals: 1", "keepNormals: 0"))
+    prepared = bare.prepare_reference(reference)
+    assert prepared.cloud.normals is None
+    with pytest.raises(robicp.Error, match="PointToPlaneErrorMinimizer needs reference normals"):
+        robicp.Pipeline.default().register(prepared, reading)
+
+
+def test_integer_identity_is_a_start(room_pair):
+    reference, reading, _ = room_pair
+    p = robicp.Pipeline.default()
+    np.testing.assert_array_equal(p.register(reference, reading, np.eye(4, dtype=int)).transform,
+                                  p.register(reference, reading).transform)
+
+
+def test_random_perturbation_within_its_bounds_and_seeded():
+    for seed in range(50):
+        T = robicp.random_perturbation(seed, 0.5, 10.0)
+        dt, dtheta = robicp.transform_errors(np.eye(4), T)
+        assert dt <= 0.5 and np.degrees(dtheta) <= 10.0
+        np.testing.assert_allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3), atol=1e-12)
+    np.testing.assert_array_equal(robicp.random_perturbation(3), robicp.random_perturbation(3))
+    assert not np.array_equal(robicp.random_perturbation(3), robicp.random_perturbation(4))
+
+
+def test_transform_errors_closed_form():
+    T = rotation_z(30.0)
+    T[:3, 3] = [3, 4, 0]
+    dt, dtheta = robicp.transform_errors(np.eye(4), T)
+    assert dt == pytest.approx(5.0) and dtheta == pytest.approx(np.radians(30.0))
+
+
+def test_version():
+    assert robicp.__version__.count(".") == 2

@@ -90,11 +90,15 @@ std::shared_ptr<const Reference> Icp::prepare_reference(PointCloud cloud, std::u
   return ref;
 }
 
-std::shared_ptr<const Reference> Icp::index_reference(PointCloud cloud) const {
-  if (cloud.empty()) throw Error("the reference is empty after its data filters");
-  if ((pipeline_.minimizer->needs_reference_normals() || needs_point_to_plane_) && !cloud.has_normals())
+void Icp::require_reference_normals(const PointCloud& reference) const {
+  if ((pipeline_.minimizer->needs_reference_normals() || needs_point_to_plane_) && !reference.has_normals())
     throw Error(pipeline_.minimizer->name() +
                 " needs reference normals: add SurfaceNormalDataPointsFilter to referenceDataPointsFilters");
+}
+
+std::shared_ptr<const Reference> Icp::index_reference(PointCloud cloud) const {
+  if (cloud.empty()) throw Error("the reference is empty after its data filters");
+  require_reference_normals(cloud);
   require_match_needs(pipeline_, cloud, false);
   // The centred copy and the kd-tree (sorted copy, ids both ways, nodes).
   require_memory(64 * static_cast<std::uint64_t>(cloud.size()), "the kd-tree of a reference of " + std::to_string(cloud.size()) + " points", kSubsampleAdvice);
@@ -264,6 +268,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     r.message = "NullMatcher matches no point: there is nothing to minimize";
     return r;
   }
+  require_reference_normals(ref.cloud);  // a reference prepared by another pipeline may lack them
   if (match_needs_.any()) {
     require_match_needs(pipeline_, reading, true);
     require_match_needs(pipeline_, ref.cloud, false);
@@ -312,11 +317,12 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
 }
 
 std::uint64_t Icp::reference_seed(std::uint64_t seed) { return derive_seed(seed, 1); }
+std::uint64_t Icp::reading_seed(std::uint64_t seed) { return derive_seed(seed, 2); }
 
 Result Icp::register_reading(const PointCloud& reading, const Reference& ref, const Eigen::Isometry3d& initial,
                              std::uint64_t seed, const IterationObserver* observer) const {
   double reading_seconds = 0;
-  const PointCloud filtered = filter_reading(reading, derive_seed(seed, 2), &reading_seconds);
+  const PointCloud filtered = filter_reading(reading, reading_seed(seed), &reading_seconds);
   Result r = align(filtered, ref, initial, nullptr, observer);
   r.times.filter_reading = reading_seconds;
   r.times.total += reading_seconds;

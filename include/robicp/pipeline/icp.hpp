@@ -90,7 +90,8 @@ class Icp {
   std::shared_ptr<const Reference> index_reference(PointCloud filtered_reference) const;
   // Stage 1 on the reading.
   PointCloud filter_reading(PointCloud reading, std::uint64_t seed = 2, double* seconds = nullptr) const;
-  // Registers a filtered reading onto a prepared reference from `initial` (reading -> reference).
+  // Registers a filtered reading onto a prepared reference from `initial` (reading -> reference). Throws
+  // robicp::Error if the reference lacks the normals this pipeline needs (one prepared by another pipeline).
   // Thread-safe: many alignments may run at once on one Icp and one Reference.
   // `start`, if given, is prepare_start's result for the same reading, reference, initial and matcher (checked:
   // robicp::Error otherwise): the same result as without it, minus the first search.
@@ -109,10 +110,13 @@ class Icp {
   // All of it: filters both clouds, builds the tree, aligns.
   Result operator()(const PointCloud& reading, const PointCloud& reference,
                     const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1) const;
-  // The seed operator() gives prepare_reference for its own seed.
+  // The seeds operator() and register_reading give prepare_reference and filter_reading for their own seed.
   static std::uint64_t reference_seed(std::uint64_t seed);
+  static std::uint64_t reading_seed(std::uint64_t seed);
 
  private:
+  // Throws robicp::Error if the minimizer or an outlier filter needs normals that `reference` does not have.
+  void require_reference_normals(const PointCloud& reference) const;
   std::shared_ptr<PreparedStart> make_start(const PointCloud& filtered_reading, const Reference& reference,
                                             const Eigen::Isometry3d& initial) const;
   Pipeline pipeline_;
