@@ -18,6 +18,7 @@ namespace {
 struct RegisterOptions {
   std::string reference, reading, config, initial, output, aligned;
   std::uint64_t seed = 1;
+  int threads = 0;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -96,7 +97,8 @@ void inspect_and_log(const Pipeline& p, const CommandTimes& times, const std::st
 
 int run(const RegisterOptions& o) {
   const Clock::time_point t0 = Clock::now();
-  const Icp icp(o.config.empty() ? default_pipeline() : load_pipeline(o.config));
+  Icp icp(o.config.empty() ? default_pipeline() : load_pipeline(o.config));
+  icp.set_threads(o.threads);
   const double pipeline_seconds = seconds_since(t0);
   const Clock::time_point t1 = Clock::now();
   const PointCloud reference = read_cloud(o.reference);
@@ -130,6 +132,8 @@ void add_register_command(CLI::App& app) {
   cmd->add_option("--output,-o", opt->output, "write the final 4x4 transform here");
   cmd->add_option("--aligned,-a", opt->aligned, "write the reading moved by the final transform here");
   cmd->add_option("--seed", opt->seed, "seed of the random data filters")->capture_default_str();
+  cmd->add_option("-j,--threads", opt->threads, "threads (0: every core); the result is the same for any count")
+      ->capture_default_str();
   cmd->callback([opt] {
     const int rc = run(*opt);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -11,6 +11,7 @@
 #include "pca.hpp"
 #include "robicp/filters/max_density.hpp"
 #include "robicp/matching/kdtree.hpp"
+#include "util/parallel.hpp"
 
 namespace robicp {
 
@@ -100,6 +101,8 @@ bool SurfaceNormalFilter::apply_fused(const DataFilter& next, PointCloud& cloud,
 
 // With `thin`, its decisions come from a first pass of densities, in point order as its apply makes them, and
 // only the points it keeps get an eigen-decomposition (it drops 62 % of the indoor reference).
+constexpr Index kChunk = 1024;  // points per chunk of the per-point passes (util/parallel.hpp)
+
 void SurfaceNormalFilter::run(PointCloud& cloud, const MaxDensityFilter* thin, Rng& rng) const {
   const Index n_pts = cloud.size();
   const int k = o_.knn;
@@ -114,21 +117,28 @@ void SurfaceNormalFilter::run(PointCloud& cloud, const MaxDensityFilter* thin, R
   std::vector<Index> kept;
   if (thin != nullptr) kept.reserve(static_cast<size_t>(n_pts));
   Eigen::Matrix3f* covs = first == Need::kRank ? scratch<Eigen::Matrix3f>(static_cast<size_t>(n_pts)) : nullptr;
-  for (Index i = 0; i < n_pts; ++i) {
-    int* nn = ids + i * k;
-    const int n = compact(nn, k);
-    const Pca pca = analyse(cloud.points, i, nn, n, first);
-    out.write_density(i, pca, n);
-    if (first == Need::kEigen) out.write_eigen(i, pca);
-    if (covs != nullptr) covs[i] = pca.cov;
-    if (thin != nullptr && thin->keeps(out.densities(0, i), rng)) kept.push_back(i);
-  }
-  if (covs != nullptr)
-    for (const Index i : kept) {  // a point without neighbours has a zero covariance: degenerate, as in analyse
-      Pca pca;
-      decompose(covs[i], pca);
-      out.write_eigen(i, pca);
+  parallel_ranges(n_pts, kChunk, [&](Index begin, Index end) {  // each point's own columns: any thread order
+    for (Index i = begin; i < end; ++i) {
+      int* nn = ids + i * k;
+      const int n = compact(nn, k);
+      const Pca pca = analyse(cloud.points, i, nn, n, first);
+      out.write_density(i, pca, n);
+      if (first == Need::kEigen) out.write_eigen(i, pca);
+      if (covs != nullptr) covs[i] = pca.cov;
     }
+  });
+  if (thin != nullptr)  // its random draws in point order, as its apply makes them
+    for (Index i = 0; i < n_pts; ++i)
+      if (thin->keeps(out.densities(0, i), rng)) kept.push_back(i);
+  if (covs != nullptr)
+    parallel_ranges(static_cast<Index>(kept.size()), kChunk, [&](Index begin, Index end) {
+      for (Index j = begin; j < end; ++j) {  // no neighbours: a zero covariance, degenerate, as in analyse
+        const Index i = kept[static_cast<size_t>(j)];
+        Pca pca;
+        decompose(covs[i], pca);
+        out.write_eigen(i, pca);
+      }
+    });
   if (o_.keep_normals && o_.smooth_normals) out.normals = smooth(out.normals, ids, k);
   out.move_into(cloud);
   if (o_.keep_mean_dist) cloud.set_descriptor("meanDists", std::move(out.mean_dists));

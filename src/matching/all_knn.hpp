@@ -35,17 +35,18 @@ inline int nearest_seed(const TreeWalk& w, int s, int seeds, int lanes, const fl
   return nearest;
 }
 
-// The last packet's lists stay in place as the seeds: their slots index the coordinates the walk just read.
+// The queries of slots [begin, end). The last packet's lists stay in place as the seeds: their slots index the
+// coordinates the walk just read; the first packet has none.
 template <class List>
-void all_knn(const FlatTree& tree, int k, int* ids, float* dists2, float max_dist2) {
+void all_knn(const FlatTree& tree, int k, int* ids, float* dists2, float max_dist2, int begin, int end) {
   constexpr int kLanes = Packet<List>::kLanes;
   const TreeWalk w(tree);
   Packet<List> p;
   List lists[2][kLanes];
   float q[kLanes][3];
   int seeds = 0;  // queries in the packet before
-  for (int s = 0, b = 0; s < tree.size; s += kLanes, b ^= 1) {
-    const int count = tree.size - s < kLanes ? tree.size - s : kLanes;
+  for (int s = begin, b = 0; s < end; s += kLanes, b ^= 1) {
+    const int count = end - s < kLanes ? end - s : kLanes;
     List* now = lists[b];
     const List* before = lists[b ^ 1];
     for (int l = 0; l < kLanes; ++l) {

@@ -31,8 +31,8 @@ struct SearchKernels {
   // Up to 8 queries walked together (KdTree::knn_packet).
   bool (*knn_packet)(const FlatTree& tree, int count, const float* const* queries, int k, int* const* ids,
                      float* const* dists2, const float* max_dist2, float* const* xyz);
-  // Every point of the tree as a query, k per point in the caller's order (KdTree::knn_all).
-  bool (*knn_all)(const FlatTree& tree, int k, int* ids, float* dists2, float max_dist2);
+  // The points in slots [begin, end) of the tree as queries, k per point in the caller's order (KdTree::knn_all).
+  bool (*knn_all)(const FlatTree& tree, int k, int* ids, float* dists2, float max_dist2, int begin, int end);
 };
 
 namespace baseline {

@@ -4,6 +4,7 @@
 #include <atomic>
 
 #include "flat_tree_storage.hpp"
+#include "util/parallel.hpp"
 
 namespace robicp {
 
@@ -93,10 +94,19 @@ void KdTree::knn_packet(int count, const float* const* queries, int k, int* cons
   }
 }
 
+// Fixed chunks of slots (a multiple of every packet width), each from a packet without seeds: the same answers
+// whatever the threads (util/parallel.hpp).
 void KdTree::knn_all(int k, int* ids, float* dists2, float max_dist2) const {
-  if (k <= 0 || kernels().knn_all(impl_->view, k, ids, dists2, max_dist2)) return;
-  for (Index i = 0; i < size(); ++i)  // k > 32: one search per point
-    knn(points_.col(i).data(), k, ids + i * k, dists2 + i * k, max_dist2);
+  if (k <= 0) return;
+  constexpr Index kChunk = 1024;
+  const Index n = size();
+  parallel_chunks(chunk_count(n, kChunk), [&](Index c) {
+    const int begin = static_cast<int>(c * kChunk), end = static_cast<int>(std::min(n, (c + 1) * kChunk));
+    if (kernels().knn_all(impl_->view, k, ids, dists2, max_dist2, begin, end)) return;
+    for (int s = begin; s < end; ++s) {  // k > 32: one search per point (in point order: slots are chunks too)
+      knn(points_.col(s).data(), k, ids + static_cast<Index>(s) * k, dists2 + static_cast<Index>(s) * k, max_dist2);
+    }
+  });
 }
 
 }  // namespace robicp

@@ -60,9 +60,11 @@ bool knn_packet(const FlatTree& tree, int count, const float* const* queries, in
   return true;
 }
 
-bool knn_all(const FlatTree& tree, int k, int* ids, float* dists2, float max_dist2) {
+bool knn_all(const FlatTree& tree, int k, int* ids, float* dists2, float max_dist2, int begin, int end) {
   if (!in_simd_range(tree, k)) return false;
-  with_simd_list(k, [&](auto type) { all_knn<typename decltype(type)::type>(tree, k, ids, dists2, max_dist2); });
+  with_simd_list(k, [&](auto type) {
+    all_knn<typename decltype(type)::type>(tree, k, ids, dists2, max_dist2, begin, end);
+  });
   return true;
 }
 

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "tracking_test.hpp"
+#include "util/parallel.hpp"
 
 namespace robicp {
 
@@ -101,22 +102,33 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
     tracked_xyz_.assign(static_cast<size_t>(n * 3 * tracked_), kInf);
     ids_.assign(static_cast<size_t>(n * k_), -1);
     dists2_.assign(static_cast<size_t>(n * k_), kInf);
+    chunk_searched_.assign(static_cast<size_t>(chunk_count(n, kChunk)), 0);
   }
+  // Fixed chunks, each with its own packets: the same answers whatever the threads (util/parallel.hpp).
+  parallel_chunks(static_cast<Index>(chunk_searched_.size()), [&](Index c) {
+    chunk_searched_[static_cast<size_t>(c)] = update_range(queries, c * kChunk, std::min(n, (c + 1) * kChunk), first);
+  });
   searched_ = 0;
+  for (const Index s : chunk_searched_) searched_ += s;
+}
+
+Index TrackedKnn::update_range(const Matrix3Xf& queries, Index begin, Index end, bool first) {
   // The searched ones go to the tree kPacket at a time, in spatial order.
   const float reach = max_dist_ * kReach;
   Index pending[KdTree::kPacket];
   float bounds[KdTree::kPacket];
   int count = 0;
+  Index searched = 0;
   Index last = -1;  // the last query searched (its answer is known)
   ThreeOfFour three;
-  for (Index i = 0; i < n; ++i) {
+  three.begin = begin;
+  for (Index i = begin; i < end; ++i) {
     float bound = kInf;  // squared distance that the tracked set's members are all within, now
     if (first) {
       // No tracked set yet: the last searched query is a neighbour (spatial order) and its distinct answers
       // bound this one's tracked_-th distance.
       if (last >= 0) bound = tree_.bound_of(queries.col(i).data(), tracked_ids_.data() + last * tracked_, tracked_);
-    } else if (reuse(queries, i, three, bound)) {
+    } else if (reuse(queries, i, end, three, bound)) {
       continue;
     }
     pending[count] = i;
@@ -126,13 +138,13 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
     bounds[count++] = std::min(reach * reach, bound);
     if (count == KdTree::kPacket) {
       last = pending[count - 1];
-      search(queries, pending, bounds, count);
+      searched += search(queries, pending, bounds, count);
     }
   }
-  search(queries, pending, bounds, count);
+  return searched + search(queries, pending, bounds, count);
 }
 
-void TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count) {
+int TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count) {
   const float* q[KdTree::kPacket];
   int* t_ids[KdTree::kPacket];
   float* t_d[KdTree::kPacket];
@@ -155,18 +167,19 @@ void TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const floa
     }
     for (int j = 0; j < tracked_; ++j) t_d[l][j] = std::sqrt(t_d[l][j]);
   }
-  searched_ += count;
+  const int searched = count;
   count = 0;
+  return searched;
 }
 
 // True (and the answer written: the members' new distances) if no outsider can have come closer than them. Else
 // `bound` is a squared distance that tracked_ distinct points are within, or stays as it is.
-bool TrackedKnn::reuse(const Matrix3Xf& queries, Index i, ThreeOfFour& three, float& bound) {
+bool TrackedKnn::reuse(const Matrix3Xf& queries, Index i, Index end, ThreeOfFour& three, float& bound) {
   const int* t_ids = tracked_ids_.data() + i * tracked_;
   int ids[kMaxTracked];
   float d2[kMaxTracked];
   if (k_ == 3 && tracked_ == 4 && t_ids[3] >= 0) {  // the paper's k = 3 with a full set
-    if (i >= three.begin + three.lanes) test_three_of_four(queries, i, three);
+    if (i >= three.begin + three.lanes) test_three_of_four(queries, i, end, three);
     const int lane = static_cast<int>(i - three.begin);
     if ((three.passes >> lane & 1u) == 0) {
       bound = three.bound[lane];
@@ -192,10 +205,10 @@ bool TrackedKnn::reuse(const Matrix3Xf& queries, Index i, ThreeOfFour& three, fl
 
 // The k = 3 test of query i and, where there are, the 3 after it (all lanes with a full set or not: the caller
 // reads only the full ones'), in SSE lanes; the last queries (all without SSE) one at a time.
-void TrackedKnn::test_three_of_four(const Matrix3Xf& queries, Index i, ThreeOfFour& out) const {
+void TrackedKnn::test_three_of_four(const Matrix3Xf& queries, Index i, Index end, ThreeOfFour& out) const {
   const float* td = tracked_d_.data() + i * 4;
   out.begin = i;
-  if (!kFourLanes || i + 4 > queries.cols()) {
+  if (!kFourLanes || i + 4 > end) {
     out.lanes = 1;
     const auto* member = reinterpret_cast<const float(*)[4]>(tracked_xyz_.data() + i * 12);
     four_member_distances(queries.col(i).data(), anchors_.col(i).data(), member, td[3], out.d[0], out.outsider_min[0]);

@@ -33,13 +33,17 @@ class TrackedKnn {
   Index searched() const { return searched_; }
 
  private:
+  static constexpr Index kChunk = 2048;  // queries per chunk of an update (a multiple of the packet size)
   struct ThreeOfFour;  // the paper's k = 3 skip test's verdicts for up to 4 consecutive queries
-  bool reuse(const Matrix3Xf& queries, Index i, ThreeOfFour& three, float& bound);
-  void test_three_of_four(const Matrix3Xf& queries, Index i, ThreeOfFour& out) const;
+  // Updates queries [begin, end); returns how many it searched.
+  Index update_range(const Matrix3Xf& queries, Index begin, Index end, bool first);
+  // The skip test of query i, whose chunk ends at `end` (tests read no query of another chunk).
+  bool reuse(const Matrix3Xf& queries, Index i, Index end, ThreeOfFour& three, float& bound);
+  void test_three_of_four(const Matrix3Xf& queries, Index i, Index end, ThreeOfFour& out) const;
   int sorted_members(const float* q, Index i, int* ids, float* d2) const;
   bool accept(Index i, const int* ids, const float* d2, int members, float outsider_min, float& bound);
-  // Searches the `count` queries `which` (bounds: squared) as one packet; count is reset to 0.
-  void search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count);
+  // Searches the `count` queries `which` (bounds: squared) as one packet; count is reset to 0. Returns count.
+  int search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count);
 
   const KdTree& tree_;
   int k_;                           // matches kept
@@ -51,6 +55,7 @@ class TrackedKnn {
   std::vector<float> tracked_xyz_;  // their coordinates: tracked_ x, then y, then z per query (inf where no member)
   std::vector<int> ids_;            // k per query: the current answer
   std::vector<float> dists2_;
+  std::vector<Index> chunk_searched_;  // per chunk, the last update's searches
   Index searched_ = 0;
 };
 

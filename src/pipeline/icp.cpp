@@ -9,6 +9,7 @@
 #include "robicp/error.hpp"
 #include "robicp/util/memory.hpp"
 #include "util/descriptors.hpp"
+#include "util/parallel.hpp"
 
 namespace robicp {
 
@@ -82,6 +83,7 @@ Icp::Icp(Pipeline pipeline) : pipeline_(std::move(pipeline)) {
 }
 
 std::shared_ptr<const Reference> Icp::prepare_reference(PointCloud cloud, std::uint64_t seed) const {
+  const ThreadBudget budget(threads_);
   const auto t0 = Clock::now();
   run_filters(pipeline_.reference_filters, cloud, seed);
   const double filter_seconds = since(t0);
@@ -114,6 +116,7 @@ std::shared_ptr<const Reference> Icp::index_reference(PointCloud cloud) const {
 }
 
 PointCloud Icp::filter_reading(PointCloud reading, std::uint64_t seed, double* seconds) const {
+  const ThreadBudget budget(threads_);
   const auto t0 = Clock::now();
   run_filters(pipeline_.reading_filters, reading, seed);
   if (seconds) *seconds = since(t0);
@@ -255,6 +258,7 @@ std::shared_ptr<PreparedStart> Icp::make_start(const PointCloud& reading, const 
 // The ICP loop (paper Fig. 1): match, weigh, minimize Eq. 3, check, until a checker stops it.
 Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::Isometry3d& initial,
                   const PreparedStart* start, const IterationObserver* observer) const {
+  const ThreadBudget budget(threads_);
   const auto t_start = Clock::now();
   Result r;
   r.reading_points = reading.size();
@@ -331,12 +335,24 @@ Result Icp::register_reading(const PointCloud& reading, const Reference& ref, co
 
 Result Icp::operator()(const PointCloud& reading, const PointCloud& reference, const Eigen::Isometry3d& initial,
                        std::uint64_t seed) const {
-  const auto ref = prepare_reference(reference, reference_seed(seed));
-  Result r = register_reading(reading, *ref, initial, seed);
+  const ThreadBudget budget(threads_);
+  const auto t0 = Clock::now();
+  std::shared_ptr<const Reference> ref;
+  PointCloud filtered;
+  double reading_seconds = 0;
+  // Stage 1 of the two clouds at once where there are two threads: independent, each with its own seed.
+  parallel_chunks(2, [&](Index c) {
+    if (c == 0) ref = prepare_reference(reference, reference_seed(seed));
+    else filtered = filter_reading(reading, reading_seed(seed), &reading_seconds);
+  });
+  Result r = align(filtered, *ref, initial);
+  r.times.filter_reading = reading_seconds;
   r.times.filter_reference = ref->filter_seconds;
   r.times.kdtree = ref->kdtree_seconds;
-  r.times.total += ref->filter_seconds + ref->kdtree_seconds;
+  r.times.total = since(t0);  // wall time: the filters' may overlap
   return r;
 }
+
+void Icp::set_threads(int threads) { threads_ = threads <= 0 ? hardware_threads() : threads; }
 
 }  // namespace robicp

@@ -82,6 +82,10 @@ class Icp {
  public:
   explicit Icp(Pipeline pipeline);
   const Pipeline& pipeline() const { return pipeline_; }
+  // Threads one registration may use (0: every core; default 1): both clouds' filters at once, the kNN of
+  // the filters and of the loop in fixed chunks. The results are the same bits for every thread count.
+  void set_threads(int threads);
+  int threads() const { return threads_; }
 
   // Stage 1 on the reference, then the kd-tree. Throws robicp::Error if the minimizer needs normals that
   // the reference filters do not produce, or the filtered reference is empty.
@@ -107,7 +111,7 @@ class Icp {
   Result register_reading(const PointCloud& reading, const Reference& reference,
                           const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1,
                           const IterationObserver* observer = nullptr) const;
-  // All of it: filters both clouds, builds the tree, aligns.
+  // All of it: filters both clouds (at once, given two threads), builds the tree, aligns.
   Result operator()(const PointCloud& reading, const PointCloud& reference,
                     const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1) const;
   // The seeds operator() and register_reading give prepare_reference and filter_reading for their own seed.
@@ -120,6 +124,7 @@ class Icp {
   std::shared_ptr<PreparedStart> make_start(const PointCloud& filtered_reading, const Reference& reference,
                                             const Eigen::Isometry3d& initial) const;
   Pipeline pipeline_;
+  int threads_ = 1;
   bool needs_point_to_plane_ = false;
   bool needs_match_statistics_ = false;  // a checker reads the matches' fraction and RMS distance
   MatchNeeds match_needs_;               // what the outlier filters read of the pairs, over all of them

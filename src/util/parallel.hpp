@@ -1,0 +1,44 @@
+#pragma once
+// Work split into fixed chunks, run on the threads the calling thread may use (Icp::set_threads). The chunks do
+// not depend on the thread count and each writes only its own outputs, so the results are the same bits
+// whatever the number of threads.
+#include <algorithm>
+#include <functional>
+
+#include "robicp/cloud.hpp"
+
+namespace robicp {
+
+// Threads the parallel loops started by this thread may use; 1 unless a ThreadBudget says otherwise. The
+// threads of a parallel loop have a budget of 1 (no nested parallelism).
+int thread_budget();
+
+// Sets this thread's budget for its lifetime (0: every core), then restores the previous one.
+class ThreadBudget {
+ public:
+  explicit ThreadBudget(int threads);
+  ~ThreadBudget();
+  ThreadBudget(const ThreadBudget&) = delete;
+  ThreadBudget& operator=(const ThreadBudget&) = delete;
+
+ private:
+  int previous_;
+};
+
+// Every core of the machine (the affinity mask's).
+int hardware_threads();
+
+// fn(c) for every chunk c in [0, chunks), each once, on up to thread_budget() threads. An exception thrown by
+// fn is rethrown here (the first one).
+void parallel_chunks(Index chunks, const std::function<void(Index)>& fn);
+
+// The chunk count of n items in chunks of `size`.
+inline Index chunk_count(Index n, Index size) { return (n + size - 1) / size; }
+
+// fn(begin, end) for the chunks [0, size), [size, 2 size), ... of [0, n), as parallel_chunks.
+template <class Fn>
+void parallel_ranges(Index n, Index size, Fn fn) {
+  parallel_chunks(chunk_count(n, size), [&](Index c) { fn(c * size, std::min(n, (c + 1) * size)); });
+}
+
+}  // namespace robicp
