@@ -26,6 +26,9 @@ void add_map_commands(CLI::App& app) {
   map->add_option("--out,-o", o->out, "output folder")->capture_default_str();
   map->add_option("--label", o->label, "the run's name on the plot");
   map->add_option("--seed", o->seed, "seed of every random choice")->capture_default_str();
+  o->mapper.threads = 0;  // every core, unless -j says
+  map->add_option("-j,--threads", o->mapper.threads, "threads of each scan's registration (0: every core); the same map for any count")
+      ->capture_default_str();
   map->add_flag("!--no-progress", o->progress, "no progress bar");
   map->callback([o] { mapping::run_map(*o); });
 

@@ -28,7 +28,9 @@ PointCloud for_map(const Pipeline& p, PointCloud scan, std::uint64_t seed) {
 }  // namespace
 
 Mapper::Mapper(Pipeline pipeline, MapperOptions options)
-    : icp_(std::move(pipeline)), options_(options), map_(options.window, derive_seed(options.seed, 7)) {}
+    : icp_(std::move(pipeline)), options_(options), map_(options.window, derive_seed(options.seed, 7)) {
+  icp_.set_threads(options.threads);
+}
 
 Eigen::Isometry3d Mapper::predict() const {
   const size_t n = records_.size();

@@ -224,6 +224,9 @@ void bind_icp(py::module_& m) {
                   "Table II's pipeline (or `base`'s) with the outlier filter of Table III named `filter` ('L2', 'L1',\n"
                   "'Huber MAD', 'Cauchy', 'Cauchy MAD', 'Cauchy Berg', 'SC MAD', 'GM MAD', 'Welsch MAD', 'Tukey MAD',\n"
                   "'Student', 'Max. Dist.', 'Trim', 'Var. Trim.') at `parameter` (None: Table III's 'All' value).")
+      .def_property("threads", &Icp::threads, &Icp::set_threads,
+                    "Threads of one registration (default 1; 0: every core): both clouds' filters at once and the\n"
+                    "kNN in chunks; the same result for any count. Set it before registering, not while.")
       .def_property_readonly("modules", &modules_of, "Module names per stage, by libpointmatcher's YAML keys.")
       .def("prepare_reference", &prepare, py::arg("reference"), py::arg("seed") = 1,
            "Filters the reference and builds its kd-tree once, for many registrations (the GIL is released).")

@@ -191,3 +191,11 @@ def test_transform_errors_closed_form():
 
 def test_version():
     assert robicp.__version__.count(".") == 2
+
+
+def test_threads_give_the_same_bits(outdoor):
+    one = robicp.Pipeline.default()
+    two = robicp.Pipeline.default()
+    two.threads = 2
+    assert one.threads == 1 and two.threads == 2
+    np.testing.assert_array_equal(one.register(*outdoor).transform, two.register(*outdoor).transform)

@@ -21,6 +21,7 @@ struct MapperOptions {
   // the next prior run away.
   double max_speed_m = 2.0;
   std::uint64_t seed = 1;
+  int threads = 1;  // of each scan's registration (Icp::set_threads; 0: every core): the same map for any count
 };
 
 // What happened to one scan.
