@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -101,8 +102,11 @@ int run(const RegisterOptions& o) {
   icp.set_threads(o.threads);
   const double pipeline_seconds = seconds_since(t0);
   const Clock::time_point t1 = Clock::now();
-  const PointCloud reference = read_cloud(o.reference);
+  // The two files at once where there are two threads (a failure of either is rethrown here).
+  std::future<PointCloud> reference_read =
+      std::async(icp.threads() > 1 ? std::launch::async : std::launch::deferred, read_cloud, o.reference);
   const PointCloud reading = read_cloud(o.reading);
+  const PointCloud reference = reference_read.get();
   const double read_seconds = seconds_since(t1);
   const Eigen::Isometry3d initial = o.initial.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.initial);
   const Result r = icp(reading, reference, initial, o.seed);

@@ -6,6 +6,7 @@
 
 #include "robicp/outliers/weights.hpp"
 
+#include "util/parallel.hpp"
 namespace robicp {
 
 namespace {
@@ -70,14 +71,16 @@ void weigh(const Eigen::ArrayXf& errors, double s, double k, double approximatio
   // inf: off (an error of +inf keeps its weight)
   const double cut = std::isfinite(approximation) ? approximation : std::numeric_limits<double>::quiet_NaN();
   const double inv_s = 1.0 / s;  // s in [kMinScale, DBL_MAX]: finite and > 0
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double e = static_cast<double>(d[i]) * inv_s;
-    double v = weight_of<F>(e, k);
-    v = v > lo ? v : lo;  // also maps a NaN to lo
-    v = v < hi ? v : hi;
-    v = e >= cut ? 0.0 : v;  // never true for the NaN cut
-    out[i] *= static_cast<float>(v);
-  }
+  parallel_ranges(n, 8192, [&](Eigen::Index begin, Eigen::Index end) {  // each weight alone: any thread order
+    for (Eigen::Index i = begin; i < end; ++i) {
+      const double e = static_cast<double>(d[i]) * inv_s;
+      double v = weight_of<F>(e, k);
+      v = v > lo ? v : lo;  // also maps a NaN to lo
+      v = v < hi ? v : hi;
+      v = e >= cut ? 0.0 : v;  // never true for the NaN cut
+      out[i] *= static_cast<float>(v);
+    }
+  });
 }
 }  // namespace
 

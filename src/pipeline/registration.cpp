@@ -8,17 +8,18 @@
 #endif
 
 #include "robicp/error.hpp"
+#include "util/parallel.hpp"
 
 namespace robicp {
 
 namespace {
-// x <- sqrt(x), 4 at a time where SSE2 is: exactly rounded as std::sqrt (Eigen's fast-math sqrt is not).
-void sqrt_in_place(Eigen::ArrayXf& x) {
+// x[0, n) <- sqrt, 4 at a time where SSE2 is: exactly rounded as std::sqrt (Eigen's fast-math sqrt is not).
+void sqrt_in_place(float* x, Index n) {
   Index i = 0;
 #if defined(__SSE2__)
-  for (; i + 4 <= x.size(); i += 4) _mm_storeu_ps(x.data() + i, _mm_sqrt_ps(_mm_loadu_ps(x.data() + i)));
+  for (; i + 4 <= n; i += 4) _mm_storeu_ps(x + i, _mm_sqrt_ps(_mm_loadu_ps(x + i)));
 #endif
-  for (; i < x.size(); ++i) x[i] = std::sqrt(x[i]);
+  for (; i < n; ++i) x[i] = std::sqrt(x[i]);
 }
 
 // What the weights say in one pass: how many exceed FLT_MIN, whether one is positive, whether all are finite.
@@ -152,12 +153,14 @@ void Registration::compute_errors() {
   const Index m = static_cast<Index>(reading_ids_.size());
   p2p_.resize(m);
   if (point_to_plane) p2plane_.resize(m);
-  for (Index j = 0; j < m; ++j) {
-    const Eigen::Vector3f d = moved_.col(reading_ids_[j]) - ref_.cloud.points.col(reference_ids_[j]);
-    p2p_[j] = d.squaredNorm();
-    if (point_to_plane) p2plane_[j] = std::abs(ref_.cloud.normals.col(reference_ids_[j]).dot(d));
-  }
-  sqrt_in_place(p2p_);  // d.norm(), in SIMD: one square root at a time was 40 % of this loop (study)
+  parallel_ranges(m, 8192, [&](Index begin, Index end) {  // each pair alone: any thread order
+    for (Index j = begin; j < end; ++j) {
+      const Eigen::Vector3f d = moved_.col(reading_ids_[j]) - ref_.cloud.points.col(reference_ids_[j]);
+      p2p_[j] = d.squaredNorm();
+      if (point_to_plane) p2plane_[j] = std::abs(ref_.cloud.normals.col(reference_ids_[j]).dot(d));
+    }
+    sqrt_in_place(p2p_.data() + begin, end - begin);  // in SIMD: one root at a time was 40 % of this loop
+  });
 }
 
 // ErrorChange's input: Open3D's fitness (matches / (reading points x knn)) and inlier RMSE of this iteration.
