@@ -20,10 +20,16 @@ option(ROBICP_BUILD_PYTHON "Build the Python package robicp (pybind11)" ${pybind
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(yaml-cpp REQUIRED)
-# One registration on several cores (src/util/parallel.cpp): GCC's and Clang's own OpenMP runtime.
-find_package(OpenMP REQUIRED)
-# Linked through the compiler's -fopenmp: its runtime's archive under -static (the CLI), its shared one otherwise.
-set_property(TARGET OpenMP::OpenMP_CXX PROPERTY INTERFACE_LINK_LIBRARIES ${OpenMP_CXX_FLAGS})
+# One registration on several cores (src/util/parallel.cpp): the compiler's OpenMP runtime (GCC's libgomp;
+# Clang needs libomp-dev). Without one, registrations run on one thread, with the same results.
+find_package(OpenMP)
+if(OpenMP_CXX_FOUND)
+  # Linked through -fopenmp: the runtime's archive under -static (the CLI), its shared library otherwise.
+  set_property(TARGET OpenMP::OpenMP_CXX PROPERTY INTERFACE_LINK_LIBRARIES ${OpenMP_CXX_FLAGS})
+else()
+  message(STATUS "robicp: no OpenMP: one thread per registration")
+  add_library(OpenMP::OpenMP_CXX INTERFACE IMPORTED)
+endif()
 
 # The robicp tool links statically where the archives of its libraries exist: a dynamic one spends more time
 # in the loader (resolving libstdc++, yaml-cpp and SQLite symbols) than a registration of two small scans takes.
