@@ -105,10 +105,11 @@ void add_study_command(CLI::App& app) {
     const study::Plan& plan = *plan_ptr;
     print_plan(plan);
     const study::RunSummary s = study::run_study(plan, o->run);
-    std::printf("ran %lld registrations in %.1f s (%.1f/s); %lld were already in %s; %lld of %lld done\n",
-                static_cast<long long>(s.ran), s.seconds, s.seconds > 0 ? s.ran / s.seconds : 0.0,
-                static_cast<long long>(s.already), o->run.database.c_str(), static_cast<long long>(s.already + s.ran),
-                static_cast<long long>(s.total));
+    std::printf("ran %lld registrations in %.1f s (%.1f/s); %lld were already in %s", static_cast<long long>(s.ran),
+                s.seconds, s.seconds > 0 ? s.ran / s.seconds : 0.0, static_cast<long long>(s.already), o->run.database.c_str());
+    if (s.others > 0) std::printf("; %lld were run by other processes on it", static_cast<long long>(s.others));
+    std::printf("; %lld of %lld done\n", static_cast<long long>(s.already + s.ran + s.others), static_cast<long long>(s.total));
+    for (const auto& r : s.still_running) std::printf("still running on the database: %s\n", r.c_str());
   });
 
   add_cluster_commands(*study);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "db_errors.hpp"
 #include "robicp/error.hpp"
 
 namespace robicp::study {
@@ -22,6 +23,10 @@ CREATE TABLE IF NOT EXISTS registrations (
   filter TEXT NOT NULL, parameter REAL, perturbation INTEGER NOT NULL,
   initial TEXT NOT NULL, final TEXT NOT NULL, dt REAL NOT NULL, dtheta REAL NOT NULL,
   iterations INTEGER NOT NULL, status TEXT NOT NULL, seconds REAL NOT NULL);
+CREATE TABLE IF NOT EXISTS runners (
+  id INTEGER PRIMARY KEY, command TEXT NOT NULL, pid INTEGER NOT NULL, host TEXT NOT NULL,
+  started REAL NOT NULL, heartbeat REAL NOT NULL, exclusive INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS claims (first INTEGER PRIMARY KEY, end INTEGER NOT NULL, runner INTEGER NOT NULL);
 )";
 
 // 16 numbers, row-major, printed so they read back to the same doubles.
@@ -58,18 +63,6 @@ struct Stmt {
   }
   ~Stmt() { sqlite3_finalize(s); }
 };
-
-// SQLite's message (or `message`, sqlite3_exec's) with the system's reason when there is one ("disk I/O
-// error (File too large)").
-std::string sqlite_error(sqlite3* db, const char* message = nullptr) {
-  if (!db) return "out of memory";
-  std::string msg = message ? message : sqlite3_errmsg(db);
-  const int sys = sqlite3_system_errno(db);
-  if (sys != 0) msg += std::string(" (") + std::strerror(sys) + ")";
-  const int code = sqlite3_errcode(db) & 0xff;
-  if (code == SQLITE_FULL || code == SQLITE_IOERR) msg += " - is the disk full?";
-  return msg;
-}
 
 // Why a results database cannot be written there, before SQLite tries: "" if it can.
 std::string unwritable(const std::string& path) {
@@ -112,8 +105,10 @@ ResultsDb::ResultsDb(const std::string& path, Mode mode) : path_(path) {
     }
     return;
   }
-  // WAL + synchronous=NORMAL: a committed transaction survives a killed process.
-  exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  // WAL + synchronous=NORMAL: a committed transaction survives a killed process. WAL needs shared memory
+  // between the processes, which a network file system does not give: a rollback journal there.
+  network_fs_ = network_fs_of(path);
+  exec(network_fs_.empty() ? "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;" : "PRAGMA journal_mode=DELETE; PRAGMA synchronous=FULL;");
   exec(kSchema);
 }
 
@@ -122,9 +117,20 @@ ResultsDb::~ResultsDb() { sqlite3_close(db_); }
 void ResultsDb::exec(const char* sql) const {
   char* err = nullptr;
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
-    const std::string msg = sqlite_error(db_, err);
+    const std::string msg = err ? err : "";
     sqlite3_free(err);
-    throw Error(path_ + ": SQLite: " + msg);
+    throw_store_error(db_, path_, "SQLite", msg.empty() ? nullptr : msg.c_str());
+  }
+}
+
+void ResultsDb::transaction(const std::function<void()>& body) {
+  exec("BEGIN IMMEDIATE");
+  try {
+    body();
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
   }
 }
 
@@ -132,7 +138,7 @@ void ResultsDb::set_meta(const std::string& key, const std::string& value) {
   Stmt st(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES(?, ?)", path_);
   sqlite3_bind_text(st.s, 1, key.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(st.s, 2, value.c_str(), -1, SQLITE_TRANSIENT);
-  if (sqlite3_step(st.s) != SQLITE_DONE) throw Error(path_ + ": SQLite: " + sqlite3_errmsg(db_));
+  if (sqlite3_step(st.s) != SQLITE_DONE) throw_store_error(db_, path_, "cannot store " + key);
 }
 
 std::string ResultsDb::meta(const std::string& key) const {
@@ -153,12 +159,13 @@ std::int64_t ResultsDb::count() const {
   return sqlite3_step(st.s) == SQLITE_ROW ? sqlite3_column_int64(st.s, 0) : 0;
 }
 
-void ResultsDb::insert(const std::vector<Row>& rows) {
-  if (rows.empty()) return;
+std::int64_t ResultsDb::insert(const std::vector<Row>& rows) {
+  if (rows.empty()) return 0;
   exec("BEGIN IMMEDIATE");
+  std::int64_t added = 0;
   try {
     Stmt st(db_,
-            "INSERT INTO registrations VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", path_);
+            "INSERT OR IGNORE INTO registrations VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", path_);
     for (const Row& r : rows) {
       sqlite3_reset(st.s);
       int i = 0;
@@ -179,16 +186,17 @@ void ResultsDb::insert(const std::vector<Row>& rows) {
       sqlite3_bind_int(st.s, ++i, r.iterations);
       sqlite3_bind_text(st.s, ++i, r.status.c_str(), -1, SQLITE_TRANSIENT);
       sqlite3_bind_double(st.s, ++i, r.seconds);
-      if (sqlite3_step(st.s) != SQLITE_DONE)
-        throw Error(path_ + ": cannot store job " + std::to_string(r.job_id) + ": " + sqlite_error(db_));
+      if (sqlite3_step(st.s) != SQLITE_DONE) throw_store_error(db_, path_, "cannot store job " + std::to_string(r.job_id));
+      added += sqlite3_changes(db_);
     }
     // COMMIT writes the pages (a full disk fails here): inside the try, so a failed one is rolled back.
     if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK)
-      throw Error(path_ + ": cannot commit " + std::to_string(rows.size()) + " rows: " + sqlite_error(db_));
+      throw_store_error(db_, path_, "cannot commit " + std::to_string(rows.size()) + " rows");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
+  return added;
 }
 
 void ResultsDb::copy_rows_from(const std::string& other) {
@@ -201,8 +209,12 @@ void ResultsDb::copy_rows_from(const std::string& other) {
     if (sqlite3_exec(db_, "INSERT INTO main.registrations SELECT * FROM source.registrations", nullptr, nullptr, &err) != SQLITE_OK) {
       const std::string msg = err ? err : sqlite3_errmsg(db_);
       sqlite3_free(err);
-      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-      throw Error(path_ + ": cannot copy the rows of " + other + ": " + msg);
+      try {
+        throw_store_error(db_, path_, "cannot copy the rows of " + other, msg.c_str());
+      } catch (...) {
+        sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+        throw;
+      }
     }
     exec("COMMIT");
   } catch (...) {

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <deque>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -14,6 +16,7 @@
 #include "robicp/pipeline/presets.hpp"
 #include "robicp/study/cluster/plan_file.hpp"
 #include "robicp/study/results_db.hpp"
+#include "robicp/study/runners.hpp"
 #include "robicp/support/progress.hpp"
 #include "robicp/util/memory.hpp"
 #include "robicp/util/random.hpp"
@@ -106,17 +109,8 @@ int default_threads() {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-// Ids of `pair` not yet in the database.
-std::vector<std::int64_t> todo_of(const Plan& plan, int pair, const std::vector<std::int64_t>& done) {
-  std::vector<std::int64_t> todo;
-  const std::int64_t first = plan.job_id({pair, 0, 0}), last = first + plan.jobs_per_pair();
-  for (std::int64_t id = first; id < last; ++id)
-    if (!std::binary_search(done.begin(), done.end(), id)) todo.push_back(id);
-  return todo;
-}
-
 // A new database records the plan and the shard; a used one must hold this plan's shard.
-void claim_database(ResultsDb& db, const Plan& plan, const RunOptions& opt) {
+void adopt_plan(ResultsDb& db, const Plan& plan, const RunOptions& opt) {
   const std::string text = plan.to_text(), stored = db.meta("plan");
   const std::string shard = opt.shard >= 0 ? std::to_string(opt.shard) + "/" + std::to_string(opt.shards) : "all";
   if (stored.empty()) {
@@ -132,41 +126,74 @@ void claim_database(ResultsDb& db, const Plan& plan, const RunOptions& opt) {
     throw Error(opt.database + ": holds shard " + stored_shard + " of this plan, not " + shard + "; give each shard its own --db");
 }
 
-// The pairs a run covers and, per pair, the ids it still has to run.
+// The pairs a run covers.
 struct Selection {
   std::vector<int> pairs;
-  std::vector<std::vector<std::int64_t>> todo;
 };
 
-// The shard's pairs, the ones asked for, or all; counts them in `sum` and keeps at most max_jobs new ids.
-Selection select_jobs(const Plan& plan, const RunOptions& opt, const std::vector<std::int64_t>& done, RunSummary& sum) {
+// Rows of the selection stored now, by whoever ran them.
+std::int64_t stored_now(const Plan& plan, const Selection& sel, const ResultsDb& db) {
+  std::int64_t n = 0;
+  const std::vector<std::int64_t> done = db.done_ids();
+  for (int p : sel.pairs) {
+    const std::int64_t first = plan.job_id({p, 0, 0}), end = first + plan.jobs_per_pair();
+    n += std::lower_bound(done.begin(), done.end(), end) - std::lower_bound(done.begin(), done.end(), first);
+  }
+  return n;
+}
+// The shard's pairs, the ones asked for, or all; counts their jobs and those stored in `sum`.
+Selection select_jobs(const Plan& plan, const RunOptions& opt, const ResultsDb& db, RunSummary& sum) {
   Selection sel;
   sel.pairs = opt.shard >= 0 ? shard_pairs(plan.pair_count(), opt.shards, opt.shard) : opt.pairs;
   if (sel.pairs.empty())
     for (int p = 0; p < plan.pair_count(); ++p) sel.pairs.push_back(p);
-  for (int p : sel.pairs) {
+  for (int p : sel.pairs)
     if (p < 0 || p >= plan.pair_count()) throw Error("pair " + std::to_string(p) + " is not in the plan");
-    sel.todo.push_back(todo_of(plan, p, done));
-    sum.total += plan.jobs_per_pair();
-    sum.already += plan.jobs_per_pair() - static_cast<std::int64_t>(sel.todo.back().size());
-  }
-  if (opt.max_jobs >= 0) {  // keep only the first max_jobs ids
-    std::int64_t budget = opt.max_jobs;
-    for (auto& t : sel.todo) {
-      t.resize(static_cast<size_t>(std::clamp<std::int64_t>(budget, 0, static_cast<std::int64_t>(t.size()))));
-      budget -= static_cast<std::int64_t>(t.size());
-    }
-  }
+  sum.total = static_cast<std::int64_t>(sel.pairs.size()) * plan.jobs_per_pair();
+  sum.already = stored_now(plan, sel, db);
   return sel;
 }
 
+// The ids of one pair that its workers run: claimed in batches by the committing thread, ahead of the workers.
+struct JobQueue {
+  std::mutex mutex;
+  std::deque<std::int64_t> ids;
+  bool exhausted = false;  // nothing more to claim for this pair
+
+  void add(const std::vector<std::int64_t>& more) {
+    std::lock_guard<std::mutex> lock(mutex);
+    ids.insert(ids.end(), more.begin(), more.end());
+    exhausted |= more.empty();
+  }
+  size_t size() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return ids.size();
+  }
+  // The next id; -1 when there is none yet, -2 when there will be none.
+  std::int64_t pop() {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (ids.empty()) return exhausted ? -2 : -1;
+    const std::int64_t id = ids.front();
+    ids.pop_front();
+    return id;
+  }
+};
+
 // Where the workers' rows go: committed by the calling thread, counted in the summary and the progress bar.
+// It also claims the next batches, sized to about a second of work, so that processes sharing the database
+// end together.
 struct Sink {
-  Sink(ResultsDb& d, const RunOptions& o, Progress& b, RunSummary& s) : db(d), opt(o), bar(b), sum(s) {}
+  Sink(ResultsDb& d, Runner& r, const RunOptions& o, Progress& b, RunSummary& s, int t)
+      : db(d), runner(r), opt(o), bar(b), sum(s), threads(t) {}
   ResultsDb& db;
+  Runner& runner;
   const RunOptions& opt;
   Progress& bar;
   RunSummary& sum;
+  const int threads;
+  const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  std::int64_t claimed = 0;        // ids claimed so far (bounded by max_jobs)
+  std::int64_t done_here = 0;      // rows run by this process, stored or not
   std::mutex mutex;
   std::vector<Row> pending;        // rows done, not yet committed
   std::exception_ptr failure;      // a worker's
@@ -187,47 +214,73 @@ struct Sink {
       std::lock_guard<std::mutex> lock(mutex);
       batch.swap(pending);
     }
-    db.insert(batch);
-    sum.ran += static_cast<std::int64_t>(batch.size());
+    sum.ran += db.insert(batch);
+    done_here += static_cast<std::int64_t>(batch.size());
     if (opt.progress) bar.add(static_cast<std::int64_t>(batch.size()));
+  }
+  std::int64_t batch_size() const {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::int64_t per_second = s > 0.5 ? static_cast<std::int64_t>(static_cast<double>(done_here) / s) : 0;
+    std::int64_t n = std::clamp<std::int64_t>(per_second, 2 * threads, 4096);
+    if (opt.max_jobs >= 0) n = std::min(n, opt.max_jobs - claimed);
+    return n;
+  }
+  // Up to a batch of ids of [first, end) (`alone`: only if no other process claimed there).
+  std::vector<std::int64_t> claim(std::int64_t first, std::int64_t end, bool alone) {
+    const std::int64_t n = batch_size();
+    std::vector<std::int64_t> ids = n > 0 ? runner.claim(first, end, n, alone) : std::vector<std::int64_t>{};
+    claimed += static_cast<std::int64_t>(ids.size());
+    return ids;
   }
 };
 
-// Commits regularly while the workers run, so a kill loses only what is in flight, then once more at the end.
-void commit_while_running(std::vector<std::thread>& pool, Sink& sink) {
+// One pair's jobs, being run.
+struct PairJobs {
+  int pair = 0;
+  std::int64_t first = 0, end = 0;
+  JobQueue queue;
+};
+
+// Commits regularly while the workers run, so a kill loses only what is in flight, and claims more of the
+// pair when its queue runs low; then commits once more at the end.
+void commit_while_running(std::vector<std::thread>& pool, Sink& sink, PairJobs& jobs) {
   auto last = std::chrono::steady_clock::now();
   try {
     while (sink.running > 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (!jobs.queue.exhausted && !g_stop && jobs.queue.size() <= static_cast<size_t>(sink.threads))
+        jobs.queue.add(sink.claim(jobs.first, jobs.end, false));
       if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < sink.opt.flush_seconds) continue;
       sink.flush();
       last = std::chrono::steady_clock::now();
     }
     for (auto& th : pool) th.join();
     sink.flush();
-  } catch (const Error& e) {  // a failed write (full disk...): stop the workers; committed rows stay
+  } catch (const StoreError& e) {  // a failed write (full disk...): stop the workers; committed rows stay
     g_stop = true;
     for (auto& th : pool)
       if (th.joinable()) th.join();
-    throw Error(std::string(e.what()) + "\n" + std::to_string(sink.db.count()) +
-                " registrations stored before are kept; free space and run the same command again to go on");
+    throw Error(std::string(e.what()) + "\n" + std::to_string(sink.db.count()) + " registrations stored before are kept; " +
+                (e.no_space ? "free space" : "remove the cause above") + " and run the same command again to go on");
   }
 }
 
-// The jobs `todo` of pair `pair_index` on `threads` workers; the pair's preprocessing is shared by its jobs and
-// seeded by the pair.
-void run_pair(const Plan& plan, const std::vector<std::unique_ptr<Icp>>& icps, const StudyPair& pair, int pair_index,
-              const std::vector<std::int64_t>& todo, int threads, Sink& sink) {
-  const std::uint64_t seed = derive_seed(plan.options().seed, 5000 + pair_index);
+// The claimed jobs of `jobs.pair` (and those claimed while they run) on `threads` workers; the pair's
+// preprocessing is shared by its jobs and seeded by the pair.
+void run_pair(const Plan& plan, const std::vector<std::unique_ptr<Icp>>& icps, const StudyPair& pair, PairJobs& jobs,
+              int threads, Sink& sink) {
+  const std::uint64_t seed = derive_seed(plan.options().seed, 5000 + jobs.pair);
   const auto ref = icps[0]->prepare_reference(pair.load_reference(), derive_seed(seed, 1));
   const PointCloud reading = icps[0]->filter_reading(pair.load_reading(), derive_seed(seed, 2));
-  StartCache starts(plan, pair, pair_index, *ref, reading);
-  std::atomic<size_t> next{0};
+  StartCache starts(plan, pair, jobs.pair, *ref, reading);
   sink.running = threads;
   auto worker = [&] {
     try {
-      for (size_t i; !g_stop && (i = next++) < todo.size();) {
-        const std::int64_t id = todo[i];
+      for (std::int64_t id; !g_stop && (id = jobs.queue.pop()) != -2;) {
+        if (id == -1) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          continue;
+        }
         sink.push(run_job(plan, *icps[static_cast<size_t>(plan.job(id).config)], pair, *ref, reading, starts, id));
       }
     } catch (...) {
@@ -237,30 +290,52 @@ void run_pair(const Plan& plan, const std::vector<std::unique_ptr<Icp>>& icps, c
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  commit_while_running(pool, sink);
+  commit_while_running(pool, sink, jobs);
   if (sink.failure) std::rethrow_exception(sink.failure);
 }
+
+// The next pair to work on and its first claimed ids: a pair no other process works on if there is one, else
+// one whose jobs are not all claimed. False when every job of the selection is stored or claimed.
+bool next_pair(const Plan& plan, const Selection& sel, Sink& sink, PairJobs& jobs) {
+  for (const bool alone : {true, false})
+    for (int p : sel.pairs) {
+      if (g_stop) return false;
+      const std::int64_t first = plan.job_id({p, 0, 0}), end = first + plan.jobs_per_pair();
+      std::vector<std::int64_t> ids = sink.claim(first, end, alone);
+      if (ids.empty()) continue;
+      jobs.pair = p, jobs.first = first, jobs.end = end;
+      jobs.queue.add(ids);
+      return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 RunSummary run_study(const Plan& plan, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   retain_freed_memory();  // workers allocate and free buffers per registration
   ResultsDb db(opt.database);
-  claim_database(db, plan, opt);
+  Runner runner(db, "study run");
+  db.transaction([&] { adopt_plan(db, plan, opt); });  // two runs starting on a new database: one plan
   const std::vector<StudyPair> pairs = plan.resolve_pairs();
   const auto icps = make_icps(plan);
   RunSummary sum;
-  const Selection sel = select_jobs(plan, opt, db.done_ids(), sum);
+  const Selection sel = select_jobs(plan, opt, db, sum);
 
   g_stop = false;
   const StopOnSignals signals;
   const int threads = opt.threads > 0 ? opt.threads : default_threads();
   Progress bar("study", sum.total, sum.already);
-  Sink sink(db, opt, bar, sum);
-  for (size_t s = 0; s < sel.pairs.size() && !g_stop; ++s)
-    if (!sel.todo[s].empty())
-      run_pair(plan, icps, pairs[static_cast<size_t>(sel.pairs[s])], sel.pairs[s], sel.todo[s], threads, sink);
+  Sink sink(db, runner, opt, bar, sum, threads);
+  for (auto jobs = std::make_unique<PairJobs>(); next_pair(plan, sel, sink, *jobs); jobs = std::make_unique<PairJobs>()) {
+    run_pair(plan, icps, pairs[static_cast<size_t>(jobs->pair)], *jobs, threads, sink);
+    runner.release(jobs->first, jobs->end);
+  }
   if (opt.progress) bar.finish();
+  sum.others = stored_now(plan, sel, db) - sum.already - sum.ran;
+  for (const RunnerInfo& r : live_runners(db))
+    if (r.id != runner.info().id) sum.still_running.push_back(r.text());
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;
 }

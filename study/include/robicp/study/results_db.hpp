@@ -3,8 +3,11 @@
 // loses only the registrations in flight and a re-run skips the ids already present.
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "robicp/error.hpp"
 
 struct sqlite3;
 
@@ -25,6 +28,12 @@ struct Row {
   double seconds = 0;
 };
 
+// A failed write, with whether it failed for lack of space (full disk, quota, file size limit).
+struct StoreError : Error {
+  StoreError(const std::string& what, bool no_space) : Error(what), no_space(no_space) {}
+  bool no_space;
+};
+
 class ResultsDb {
  public:
   enum class Mode { ReadWrite, ReadOnly };
@@ -43,18 +52,25 @@ class ResultsDb {
   // Job ids already stored, sorted.
   std::vector<std::int64_t> done_ids() const;
   std::int64_t count() const;
-  // All rows in one transaction: either all land or none.
-  void insert(const std::vector<Row>& rows);
+  // All rows in one transaction: either all land or none. Rows whose job id is already stored are skipped
+  // (a job's row depends only on the job); returns how many were new. Throws StoreError.
+  std::int64_t insert(const std::vector<Row>& rows);
   // Every row, by job id.
   std::vector<Row> rows() const;
   // Copies every row of another results database in one transaction (SQLite ATTACH: no rows in memory).
   // Throws, adding nothing, if a job id is already here.
   void copy_rows_from(const std::string& other_path);
   const std::string& path() const { return path_; }
+  // The network file system the database is on ("nfs", "cifs", "fuse.sshfs"...), "" on a local one.
+  const std::string& network_fs() const { return network_fs_; }
+  sqlite3* handle() const { return db_; }
+  // Runs `sql` (several statements allowed); throws StoreError with the path and SQLite's reason.
+  void exec(const char* sql) const;
+  // `body` inside BEGIN IMMEDIATE ... COMMIT (rolled back if it throws): one writer at a time.
+  void transaction(const std::function<void()>& body);
 
  private:
-  void exec(const char* sql) const;
-  std::string path_;
+  std::string path_, network_fs_;
   sqlite3* db_ = nullptr;
 };
 

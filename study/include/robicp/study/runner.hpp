@@ -21,11 +21,16 @@ struct RunOptions {
 struct RunSummary {
   std::int64_t total = 0;      // jobs of the selected pairs
   std::int64_t already = 0;    // found in the database at start
-  std::int64_t ran = 0;        // run now
+  std::int64_t ran = 0;        // run and stored by this process
+  std::int64_t others = 0;     // stored meanwhile by other processes sharing the database
+  std::vector<std::string> still_running;  // other processes on the database at the end
   double seconds = 0;
 };
 
-// Throws robicp::Error if the database holds results of a different plan, or cannot be written.
+// Processes running the same plan on one database share its jobs: each claims batches of jobs (runners.hpp)
+// and returns when every job is stored or claimed by another live process. Throws robicp::Error if the
+// database holds results of a different plan, cannot be written, or is written by a process it cannot share
+// it with (a merge; any other process on a network file system).
 RunSummary run_study(const Plan& plan, const RunOptions& options);
 
 }  // namespace robicp::study
