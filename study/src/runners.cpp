@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <chrono>
 #include <ctime>
+#include <optional>
 
 #include "db_errors.hpp"
 #include "robicp/error.hpp"
@@ -169,9 +170,25 @@ Runner::Runner(ResultsDb& db, const std::string& command) : db_(db) {
   me_.host = host_name();
   me_.started = me_.heartbeat = now_seconds();
   me_.exclusive = !db.network_fs().empty() || command != "study run";
-  me_.id = in_transaction(db_, [&] {
+  // A blocker on another host whose heartbeat does not move may be the killed first copy of a requeued task:
+  // wait until it moves (alive: refused) or goes stale (gone: its place is taken), at most kStaleSeconds.
+  double seen = -1;
+  while (const auto blocker = try_register()) {
+    if (blocker->host == me_.host || (seen >= 0 && blocker->heartbeat != seen)) throw Error(refusal(db_, me_, *blocker));
+    seen = blocker->heartbeat;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  heart_ = std::thread([this] { beat_until_stopped(); });
+}
+
+std::optional<RunnerInfo> Runner::try_register() {
+  std::optional<RunnerInfo> blocker;
+  db_.transaction([&] {
     for (const RunnerInfo& other : drop_gone(db_, -1))
-      if (me_.exclusive || other.exclusive) throw Error(refusal(db_, me_, other));
+      if (me_.exclusive || other.exclusive) {
+        blocker = other;
+        return;
+      }
     Stmt st(db_, "INSERT INTO runners(command, pid, host, started, heartbeat, exclusive) VALUES(?, ?, ?, ?, ?, ?)");
     sqlite3_bind_text(st.s, 1, me_.command.c_str(), -1, SQLITE_TRANSIENT);
     sqlite3_bind_int64(st.s, 2, me_.pid);
@@ -180,9 +197,9 @@ Runner::Runner(ResultsDb& db, const std::string& command) : db_(db) {
     sqlite3_bind_double(st.s, 5, me_.heartbeat);
     sqlite3_bind_int(st.s, 6, me_.exclusive);
     st.done(db_, "cannot register this process as a runner");
-    return sqlite3_last_insert_rowid(db_.handle());
+    me_.id = sqlite3_last_insert_rowid(db_.handle());
   });
-  heart_ = std::thread([this] { beat_until_stopped(); });
+  return blocker;
 }
 
 Runner::~Runner() {

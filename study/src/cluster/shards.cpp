@@ -5,6 +5,7 @@
 
 #include "robicp/error.hpp"
 #include "robicp/study/results_db.hpp"
+#include "robicp/study/runners.hpp"
 
 namespace robicp::study {
 
@@ -122,10 +123,9 @@ MergeSummary merge_shards(const std::vector<std::string>& databases, const std::
     throw Error(msg);
   }
 
-  std::error_code ec;
-  if (std::filesystem::exists(out, ec) && ResultsDb(out, ResultsDb::Mode::ReadOnly).count() > 0)
-    throw Error(out + ": already holds results; merge into a new file");
   ResultsDb db(out);
+  const Runner writer(db, "study merge");  // refuses if a run or a merge writes `out`; keeps them off meanwhile
+  if (db.count() > 0) throw Error(out + ": already holds results; merge into a new file");
   db.set_meta("plan", inputs.front().plan_text);
   db.set_meta("plan_yaml", inputs.front().plan_yaml);
   db.set_meta("shard", sum.missing.empty() ? "all" : "partial");

@@ -12,7 +12,10 @@
 #include "robicp/study/report/figures.hpp"
 #include "robicp/study/report/table.hpp"
 #include "robicp/study/report/toy.hpp"
+#include "robicp/study/cluster/plan_file.hpp"
+#include "robicp/study/plan.hpp"
 #include "robicp/study/results_db.hpp"
+#include "robicp/study/runners.hpp"
 #include "robicp/support/gnuplot.hpp"
 
 namespace robicp::study::report {
@@ -20,14 +23,44 @@ namespace robicp::study::report {
 namespace fs = std::filesystem;
 
 namespace {
-// The rows, or an error naming the file (read-only: a report never creates or changes a database).
-std::vector<Row> load(const std::string& path) {
+// The rows, or an error naming the file (read-only: a report never creates or changes a database). What a
+// run commits while the report reads is left for the next report.
+struct Loaded {
+  std::vector<Row> rows;
+  std::string partial;  // "" if every job of the database's plan (or shard) is there
+};
+
+// "partial: 208 of 576 registrations; a run is writing this database (...)", or "".
+std::string partial_note(const ResultsDb& db, std::size_t rows) {
+  const std::string yaml = db.meta("plan_yaml"), shard = db.meta("shard");
+  std::int64_t expected = -1;
+  if (!yaml.empty()) {
+    const PlanFile pf = parse_plan_yaml(yaml, db.path() + " (stored plan)");
+    const Plan plan(pf.options);
+    expected = plan.size();
+    const auto slash = shard.find('/');
+    if (slash != std::string::npos && shard != "all" && shard != "partial")
+      expected = static_cast<std::int64_t>(shard_pairs(plan.pair_count(), std::stoi(shard.substr(slash + 1)), std::stoi(shard)).size()) *
+                 plan.jobs_per_pair();
+  }
+  std::string writers;
+  for (const RunnerInfo& r : live_runners(db)) writers += (writers.empty() ? "" : ", ") + r.text();
+  if (writers.empty() && (expected < 0 || static_cast<std::int64_t>(rows) >= expected)) return "";
+  std::string note = "partial: " + std::to_string(rows) + (expected >= 0 ? " of " + std::to_string(expected) : std::string()) + " registrations";
+  return note + (writers.empty() ? "; no process is writing this database (run the same `robicp study run` again to complete it)"
+                                 : "; a run is writing this database: " + writers);
+}
+
+Loaded load(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path + ": no such results database (make one with `robicp study run --db " + path + "`)");
   if (fs::is_directory(path, ec)) throw Error(path + ": is a directory, not a results database");
-  std::vector<Row> rows = ResultsDb(path, ResultsDb::Mode::ReadOnly).rows();
-  if (rows.empty()) throw Error(path + ": the results database holds no registration (is `robicp study run` still at its start?)");
-  return rows;
+  const ResultsDb db(path, ResultsDb::Mode::ReadOnly);
+  Loaded out;
+  out.rows = db.rows();
+  if (out.rows.empty()) throw Error(path + ": the results database holds no registration (is `robicp study run` still at its start?)");
+  out.partial = partial_note(db, out.rows.size());
+  return out;
 }
 
 std::string join(const std::vector<std::string>& v, const std::string& sep = ", ") {
@@ -152,8 +185,10 @@ std::string figure_sections(const Figures& f, std::uint64_t toy_seed) {
 }  // namespace
 
 ReportSummary write_report(const ReportOptions& o, std::ostream& log) {
-  const std::vector<Row> rows = load(o.database);
+  const Loaded loaded = load(o.database);
+  const std::vector<Row>& rows = loaded.rows;
   log << "report: " << rows.size() << " registrations in " << o.database << "\n";
+  if (!loaded.partial.empty()) log << "report: " << loaded.partial << "\n";
   const Gnuplot g(o.gnuplot);
   g.check_available();
   std::error_code ec;
@@ -165,6 +200,7 @@ ReportSummary write_report(const ReportOptions& o, std::ostream& log) {
   const Table3 t = table3(rows);
   const std::vector<Distribution> dist = distributions(rows, t);
   sum.notes = notes_of(rows, t);
+  if (!loaded.partial.empty()) sum.notes.insert(sum.notes.begin(), loaded.partial);
   const auto out = [&](const std::string& name, const std::string& text) {
     write_text((fs::path(o.out) / name).string(), text);
     sum.files.push_back(name);

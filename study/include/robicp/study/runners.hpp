@@ -8,6 +8,7 @@
 #include <thread>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "robicp/study/results_db.hpp"
@@ -31,7 +32,8 @@ std::vector<RunnerInfo> live_runners(const ResultsDb& db);
 
 // This process as a runner of `db`: registered by the constructor, which first drops gone runners and their
 // claims, and throws naming the live runner it cannot share the database with (a merge; anyone on a network
-// file system). Removed with its claims by the destructor; a thread refreshes its heartbeat meanwhile.
+// file system), after waiting up to kStaleSeconds for one on another host whose heartbeat stands still.
+// Removed with its claims by the destructor; a thread refreshes its heartbeat meanwhile. One per process.
 class Runner {
  public:
   Runner(ResultsDb& db, const std::string& command);
@@ -48,6 +50,7 @@ class Runner {
   const RunnerInfo& info() const { return me_; }
 
  private:
+  std::optional<RunnerInfo> try_register();  // registers, or returns the live runner in the way
   void beat_until_stopped();
   ResultsDb& db_;
   RunnerInfo me_;
