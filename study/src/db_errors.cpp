@@ -1,8 +1,11 @@
 #include "db_errors.hpp"
 
 #include <sqlite3.h>
+#include <sys/resource.h>
 #include <sys/statfs.h>
+#include <sys/statvfs.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -15,7 +18,6 @@
 namespace robicp::study {
 
 namespace {
-bool space_errno(int e) { return e == ENOSPC || e == EDQUOT || e == EFBIG; }
 
 // Kernel file systems whose locking SQLite cannot rely on (statfs f_type, linux/magic.h).
 const char* network_magic(long type) {
@@ -57,28 +59,48 @@ std::string fuse_type(const std::string& dir) {
 }
 }  // namespace
 
+// Why a write failed for lack of space, "" if it did not: SQLITE_FULL or ENOSPC (disk full), EDQUOT (quota),
+// EFBIG or a file of the database at RLIMIT_FSIZE (file size limit; SQLite does not always keep the errno).
+Space lack_of_space(sqlite3* db) {
+  const int code = sqlite3_errcode(db) & 0xff, sys = sqlite3_system_errno(db);
+  if (code == SQLITE_FULL || (code == SQLITE_IOERR && sys == ENOSPC)) return {"is the disk full?", "free space"};
+  if (code != SQLITE_IOERR) return {};
+  if (sys == EDQUOT) return {"the disk quota is used up", "free space in the quota"};
+  const char* file = sqlite3_db_filename(db, "main");
+  rlimit limit{};
+  if (file && *file && getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    std::error_code ec;
+    std::uintmax_t largest = 0;
+    for (const char* suffix : {"", "-wal", "-journal"}) {
+      const auto size = std::filesystem::file_size(std::string(file) + suffix, ec);
+      if (!ec) largest = std::max(largest, size);
+    }
+    if (sys == EFBIG || largest + 65536 >= limit.rlim_cur)
+      return {"is the disk full? No: the file size limit (ulimit -f) of " + std::to_string(limit.rlim_cur) + " bytes is reached",
+              "raise the file size limit (ulimit -f)"};
+  }
+  struct statvfs fs {};
+  if (file && *file && ::statvfs(std::filesystem::path(file).parent_path().c_str(), &fs) == 0 &&
+      static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize) < 1 << 20)
+    return {"is the disk full? Yes: less than 1 MiB is free", "free space"};
+  return {};
+}
+
 std::string sqlite_error(sqlite3* db, const char* message) {
   if (!db) return "out of memory";
   std::string msg = message ? message : sqlite3_errmsg(db);
   const int sys = sqlite3_system_errno(db);
   const int code = sqlite3_errcode(db) & 0xff;
-  if (sys != 0 && code != SQLITE_CONSTRAINT) msg += std::string(" (") + std::strerror(sys) + ")";
-  if (code == SQLITE_FULL || (code == SQLITE_IOERR && sys == ENOSPC)) msg += " - is the disk full?";
-  else if (code == SQLITE_IOERR && sys == EDQUOT) msg += " - the disk quota is used up";
-  else if (code == SQLITE_IOERR && sys == EFBIG) msg += " - is the disk full? (or the file size limit, ulimit -f, reached)";
-  else if (code == SQLITE_BUSY || code == SQLITE_LOCKED)
-    msg += " - another process held the database's lock for over 10 s";
+  if (sys != 0 && (code == SQLITE_IOERR || code == SQLITE_FULL || code == SQLITE_CANTOPEN)) msg += std::string(" (") + std::strerror(sys) + ")";
+  if (const Space space = lack_of_space(db); !space.why.empty()) msg += " - " + space.why;
+  else if (code == SQLITE_BUSY || code == SQLITE_LOCKED) msg += " - another process held the database's lock for over 10 s";
   else if (code == SQLITE_READONLY) msg += " - the database or its directory is no longer writable";
   return msg;
 }
 
-bool sqlite_no_space(sqlite3* db) {
-  const int code = sqlite3_errcode(db) & 0xff;
-  return code == SQLITE_FULL || (code == SQLITE_IOERR && space_errno(sqlite3_system_errno(db)));
-}
-
 void throw_store_error(sqlite3* db, const std::string& path, const std::string& what, const char* message) {
-  throw StoreError(path + ": " + what + ": " + sqlite_error(db, message), sqlite_no_space(db));
+  const std::string remedy = lack_of_space(db).remedy;
+  throw StoreError(path + ": " + what + ": " + sqlite_error(db, message), remedy.empty() ? "remove the cause above" : remedy);
 }
 
 std::string network_fs_of(const std::string& path) {

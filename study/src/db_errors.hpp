@@ -6,12 +6,15 @@ struct sqlite3;
 
 namespace robicp::study {
 
+// The last failure of `db` for lack of space: why ("" if not) and what frees it.
+struct Space {
+  std::string why, remedy;
+};
+Space lack_of_space(sqlite3* db);
 // SQLite's message (or `message`, sqlite3_exec's) with the system's reason when there is one ("disk I/O error
-// (No space left on device) - the disk is full"), and what a lock held too long means.
+// (No space left on device) - is the disk full?"), and what a lock held too long means.
 std::string sqlite_error(sqlite3* db, const char* message = nullptr);
-// The last failure was for lack of space: SQLITE_FULL, ENOSPC, EDQUOT, EFBIG.
-bool sqlite_no_space(sqlite3* db);
-// Throws StoreError("<path>: <what>: <sqlite_error>").
+// Throws StoreError("<path>: <what>: <sqlite_error>") with the remedy.
 [[noreturn]] void throw_store_error(sqlite3* db, const std::string& path, const std::string& what, const char* message = nullptr);
 
 // The network file system holding `path` (or its directory): "nfs", "cifs", "smb2", "fuse.sshfs", ...; "" if

@@ -261,7 +261,7 @@ void commit_while_running(std::vector<std::thread>& pool, Sink& sink, PairJobs& 
     for (auto& th : pool)
       if (th.joinable()) th.join();
     throw Error(std::string(e.what()) + "\n" + std::to_string(sink.db.count()) + " registrations stored before are kept; " +
-                (e.no_space ? "free space" : "remove the cause above") + " and run the same command again to go on");
+                e.remedy + " and run the same command again to go on");
   }
 }
 

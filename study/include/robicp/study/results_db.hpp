@@ -28,10 +28,10 @@ struct Row {
   double seconds = 0;
 };
 
-// A failed write, with whether it failed for lack of space (full disk, quota, file size limit).
+// A failed write, with what to do about it ("free space", "raise the file size limit (ulimit -f)", ...).
 struct StoreError : Error {
-  StoreError(const std::string& what, bool no_space) : Error(what), no_space(no_space) {}
-  bool no_space;
+  StoreError(const std::string& what, std::string remedy) : Error(what), remedy(std::move(remedy)) {}
+  std::string remedy;
 };
 
 class ResultsDb {
