@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -240,4 +241,20 @@ TEST(StudyConcurrency, ReportOfADatabaseBeingWrittenSaysPartial) {
                                                 "`robicp study run` \\(pid " + std::to_string(a) + " on host")))
       << msg;
   EXPECT_NE(read_text(dir + "/report.md").find("partial: "), std::string::npos);
+}
+
+// A really full disk (a 256 KiB tmpfs; needs root) is named as such, with "free space" as the remedy.
+TEST(StudyStoreErrors, FullDiskIsNamedAndOnlyItSaysFreeSpace) {
+  const std::string dir = fresh_path("tiny-disk"), out = fresh_path("tiny-disk.out");
+  std::filesystem::create_directories(dir);
+  if (geteuid() != 0 || std::system(("mount -t tmpfs -o size=256k tmpfs " + dir + " 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here";
+  const int code = wait_exit(start_run(dir + "/results.db", out));
+  const std::int64_t kept = query(dir + "/results.db", "SELECT COUNT(*) FROM registrations");
+  std::system(("umount " + dir).c_str());
+  const std::string msg = read_text(out);
+  EXPECT_EQ(code, 1) << msg;
+  EXPECT_NE(msg.find("database or disk is full - is the disk full?"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(std::to_string(kept) + " registrations stored before are kept; free space and run the same command again"),
+            std::string::npos) << msg;
 }
