@@ -141,6 +141,7 @@ std::int64_t stored_now(const Plan& plan, const Selection& sel, const ResultsDb&
   }
   return n;
 }
+
 // The shard's pairs, the ones asked for, or all; counts their jobs and those stored in `sum`.
 Selection select_jobs(const Plan& plan, const RunOptions& opt, const ResultsDb& db, RunSummary& sum) {
   Selection sel;
@@ -248,7 +249,7 @@ void commit_while_running(std::vector<std::thread>& pool, Sink& sink, PairJobs& 
   try {
     while (sink.running > 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      if (!jobs.queue.exhausted && !g_stop && jobs.queue.size() <= static_cast<size_t>(sink.threads))
+      if (!jobs.queue.exhausted && !g_stop && jobs.queue.size() <= static_cast<size_t>(4 * sink.threads))
         jobs.queue.add(sink.claim(jobs.first, jobs.end, false));
       if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < sink.opt.flush_seconds) continue;
       sink.flush();

@@ -47,8 +47,7 @@ std::string partial_note(const ResultsDb& db, std::size_t rows) {
   for (const RunnerInfo& r : live_runners(db)) writers += (writers.empty() ? "" : ", ") + r.text();
   if (writers.empty() && (expected < 0 || static_cast<std::int64_t>(rows) >= expected)) return "";
   std::string note = "partial: " + std::to_string(rows) + (expected >= 0 ? " of " + std::to_string(expected) : std::string()) + " registrations";
-  return note + (writers.empty() ? "; no process is writing this database (run the same `robicp study run` again to complete it)"
-                                 : "; a run is writing this database: " + writers);
+  return note + (writers.empty() ? "; no process is writing this database" : "; a run is writing this database: " + writers);
 }
 
 Loaded load(const std::string& path) {
