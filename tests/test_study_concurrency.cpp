@@ -258,3 +258,49 @@ TEST(StudyStoreErrors, FullDiskIsNamedAndOnlyItSaysFreeSpace) {
   EXPECT_NE(msg.find(std::to_string(kept) + " registrations stored before are kept; free space and run the same command again"),
             std::string::npos) << msg;
 }
+
+namespace {
+void exec_sql(const std::string& db, const std::string& sql) {
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+  sqlite3_busy_timeout(h, 5000);
+  EXPECT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(h);
+  sqlite3_close(h);
+}
+
+double epoch_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// A runner row of a process on another host, its heartbeat `age` seconds old.
+void add_remote_runner(const std::string& db, double age) {
+  { ResultsDb create(db); }
+  exec_sql(db, "INSERT INTO runners(id, command, pid, host, started, heartbeat, exclusive) VALUES(77, 'study run', 4242, "
+               "'elsewhere', " + std::to_string(epoch_now() - 60) + ", " + std::to_string(epoch_now() - age) + ", 1)");
+  exec_sql(db, "INSERT INTO claims(first, end, runner) VALUES(0, 40, 77)");
+}
+}  // namespace
+
+// On a network file system, a writer on another host whose heartbeat moves is alive: refused, named.
+TEST(StudyConcurrency, NetworkFileSystemRefusesWhileARemoteHeartbeatMoves) {
+  const std::string db = fresh_path("remote-live.db"), out = fresh_path("remote-live.out");
+  add_remote_runner(db, 0);
+  const pid_t b = start_run(db, out, "ROBICP_STUDY_ASSUME_NETWORK_FS=1");
+  for (int i = 0; i < 6; ++i) {  // the remote process beats
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    exec_sql(db, "UPDATE runners SET heartbeat = " + std::to_string(epoch_now()) + " WHERE id = 77");
+  }
+  EXPECT_EQ(wait_exit(b), 1);
+  const std::string msg = read_text(out);
+  EXPECT_NE(msg.find("`robicp study run` (pid 4242 on host elsewhere"), std::string::npos) << msg;
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM registrations"), 0);
+}
+
+// A writer on another host silent for over 30 s is gone: its place and claims are taken at once.
+TEST(StudyConcurrency, StaleRemoteRunnerIsTakenOver) {
+  const std::string db = fresh_path("remote-stale.db"), out = fresh_path("remote-stale.out");
+  add_remote_runner(db, kStaleSeconds + 1);
+  ASSERT_EQ(wait_exit(start_run(db, out, "ROBICP_STUDY_ASSUME_NETWORK_FS=1")), 0) << read_text(out);
+  EXPECT_EQ(ran_of(read_text(out)), kPlanJobs);
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM runners"), 0);
+}

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <optional>
 
@@ -175,6 +176,9 @@ Runner::Runner(ResultsDb& db, const std::string& command) : db_(db) {
   double seen = -1;
   while (const auto blocker = try_register()) {
     if (blocker->host == me_.host || (seen >= 0 && blocker->heartbeat != seen)) throw Error(refusal(db_, me_, *blocker));
+    if (seen < 0)
+      std::fprintf(stderr, "%s: %s holds it; waiting up to %.0f s for its heartbeat\n", db_.path().c_str(),
+                   blocker->text().c_str(), kStaleSeconds);
     seen = blocker->heartbeat;
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
