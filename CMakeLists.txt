@@ -87,11 +87,12 @@ target_include_directories(robicp PUBLIC
 target_link_libraries(robicp PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 
 # Apart from the library: helpers (progress bar, gnuplot runner), scan sources and the simulator, the study,
-# mapping, the CLI. Mapping reads datasets, never the study.
+# mapping, the views (PNG, HTML) of a registration, the CLI. Mapping reads datasets, never the study.
 add_subdirectory(support)
 add_subdirectory(datasets)
 add_subdirectory(study)
 add_subdirectory(mapping)
+add_subdirectory(view)
 if(ROBICP_BUILD_APPS)
   add_subdirectory(apps/robicp)
 endif()

@@ -1,4 +1,5 @@
 // `robicp register`: align a reading onto a reference and print the transform.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -6,18 +7,23 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <vector>
 
 #include "commands.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/pipeline/config.hpp"
 #include "robicp/util/transform_file.hpp"
+#include "robicp/view/page.hpp"
 
 namespace robicp::cli {
 
 namespace {
 struct RegisterOptions {
-  std::string reference, reading, config, initial, output, aligned;
+  std::string reference, reading, initial, output, aligned, view;
+  std::vector<std::string> configs;
   std::uint64_t seed = 1;
+  Index view_points = 200000;
+  int view_size = 360;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -94,29 +100,59 @@ void inspect_and_log(const Pipeline& p, const CommandTimes& times, const std::st
   append_to(p.logging.warning_file, warnings);
 }
 
-int run(const RegisterOptions& o) {
+// What Icp::operator() does, with an observer on the loop when one is given.
+Result register_clouds(const Icp& icp, const PointCloud& reading, const PointCloud& reference,
+                       const Eigen::Isometry3d& initial, std::uint64_t seed, const IterationObserver* observer) {
+  const auto ref = icp.prepare_reference(reference, Icp::reference_seed(seed));
+  Result r = icp.register_reading(reading, *ref, initial, seed, observer);
+  r.times.filter_reference = ref->filter_seconds;
+  r.times.kdtree = ref->kdtree_seconds;
+  r.times.total += ref->filter_seconds + ref->kdtree_seconds;
+  return r;
+}
+
+void write_outputs(const RegisterOptions& o, const PointCloud& reading, const Result& r) {
+  if (!o.output.empty()) write_transform(o.output, r.matrix());
+  if (o.aligned.empty()) return;
+  PointCloud moved = reading;
+  if (r.scale != 1) moved.points *= static_cast<float>(r.scale);  // p -> transform (scale p)
+  moved.transform(r.transform);
+  write_cloud(o.aligned, moved);
+}
+
+// One registration with `config` ("" = the default); prints its report, traces it when a view is asked for.
+int run_config(const RegisterOptions& o, const std::string& config, const PointCloud& reference,
+               const PointCloud& reading, double read_seconds, std::vector<view::TracedRun>& traced) {
   const Clock::time_point t0 = Clock::now();
-  const Icp icp(o.config.empty() ? default_pipeline() : load_pipeline(o.config));
+  const Icp icp(config.empty() ? default_pipeline() : load_pipeline(config));
   const double pipeline_seconds = seconds_since(t0);
+  const Eigen::Isometry3d initial = o.initial.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.initial);
+  view::TracedRun run{config.empty() ? "default" : config, {}, {}, initial};
+  const IterationObserver observer = run.trace.observer();
+  run.result = register_clouds(icp, reading, reference, initial, o.seed, o.view.empty() ? nullptr : &observer);
+  const Result& r = run.result;
+  const CommandTimes times{pipeline_seconds, read_seconds, r.times};
+  const auto [text, warnings] = report(r, times);
+  if (o.configs.size() > 1) std::printf("== %s ==\n", run.name.c_str());
+  std::fputs(text.c_str(), stdout);
+  inspect_and_log(icp.pipeline(), times, text, warnings);
+  if (traced.empty()) write_outputs(o, reading, r);  // --output and --aligned: the first config's
+  if (!o.view.empty()) traced.push_back(std::move(run));
+  return r.ok() ? 0 : 2;
+}
+
+int run(const RegisterOptions& o) {
   const Clock::time_point t1 = Clock::now();
   const PointCloud reference = read_cloud(o.reference);
   const PointCloud reading = read_cloud(o.reading);
   const double read_seconds = seconds_since(t1);
-  const Eigen::Isometry3d initial = o.initial.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.initial);
-  const Result r = icp(reading, reference, initial, o.seed);
-
-  const CommandTimes times{pipeline_seconds, read_seconds, r.times};
-  const auto [text, warnings] = report(r, times);
-  std::fputs(text.c_str(), stdout);
-  inspect_and_log(icp.pipeline(), times, text, warnings);
-  if (!o.output.empty()) write_transform(o.output, r.matrix());
-  if (!o.aligned.empty()) {
-    PointCloud moved = reading;
-    if (r.scale != 1) moved.points *= static_cast<float>(r.scale);  // p -> transform (scale p)
-    moved.transform(r.transform);
-    write_cloud(o.aligned, moved);
-  }
-  return r.ok() ? 0 : 2;
+  std::vector<view::TracedRun> traced;
+  int rc = 0;
+  for (const std::string& config : o.configs.empty() ? std::vector<std::string>{""} : o.configs)
+    rc = std::max(rc, run_config(o, config, reference, reading, read_seconds, traced));
+  if (!o.view.empty())
+    std::fputs(view::write_views(o.view, reference.points, traced, {o.view_points, ""}, o.view_size).c_str(), stderr);
+  return rc;
 }
 }  // namespace
 
@@ -125,10 +161,13 @@ void add_register_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("register", "Register a reading cloud onto a reference cloud (prints the 4x4 transform)");
   cmd->add_option("--reference,-r", opt->reference, "reference cloud (.ply .pcd .vtk .csv .bin .xyz)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--reading,-p", opt->reading, "reading cloud, moved onto the reference")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--config,-c", opt->config, "YAML pipeline (libpointmatcher names); default: the paper's Table II with Cauchy MAD")->check(CLI::ExistingFile);
+  cmd->add_option("--config,-c", opt->configs, "YAML pipeline (libpointmatcher names); default: the paper's Table II with Cauchy MAD; repeatable: one registration each, compared by --view")->check(CLI::ExistingFile);
   cmd->add_option("--initial,-i", opt->initial, "initial transform reading -> reference (4x4 text)")->check(CLI::ExistingFile);
-  cmd->add_option("--output,-o", opt->output, "write the final 4x4 transform here");
-  cmd->add_option("--aligned,-a", opt->aligned, "write the reading moved by the final transform here");
+  cmd->add_option("--output,-o", opt->output, "write the final 4x4 transform here (of the first --config)");
+  cmd->add_option("--aligned,-a", opt->aligned, "write the reading moved by the final transform here (of the first --config)");
+  cmd->add_option("--view", opt->view, "write DIR/registration.png (top and side views, points coloured by weight) and DIR/view.html (3D, per iteration)");
+  cmd->add_option("--view-points", opt->view_points, "points in view.html, all clouds together")->capture_default_str();
+  cmd->add_option("--view-size", opt->view_size, "pixels of a panel of registration.png")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "seed of the random data filters")->capture_default_str();
   cmd->callback([opt] {
     const int rc = run(*opt);
