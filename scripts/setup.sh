@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PKGS=(g++ cmake ninja-build pkg-config libeigen3-dev libnanoflann-dev libyaml-cpp-dev libcli11-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev gnuplot-nox
+      libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev libpng-dev gnuplot-nox
       pybind11-dev python3-dev python3-numpy python3-pytest)
 SUDO=""; [ "$(id -u)" = 0 ] || SUDO=sudo
 missing=()
