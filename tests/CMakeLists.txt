@@ -50,3 +50,13 @@ foreach(src ${ROBICP_TESTS})
                                              ROBICP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# view.html in headless Chromium (tests/view_page_browser.py, Python's standard library only); skipped
+# without chromium or without three.js in the build.
+find_program(ROBICP_PYTHON3 python3)
+if(TARGET robicp_cli AND ROBICP_PYTHON3)
+  add_test(NAME view_page_browser
+           COMMAND ${ROBICP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view_page_browser.py $<TARGET_FILE:robicp_cli>
+                   ${CMAKE_CURRENT_BINARY_DIR}/view_page_browser)
+  set_tests_properties(view_page_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
