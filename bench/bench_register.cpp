@@ -7,6 +7,7 @@
 #include "robicp/datasets/perturbation.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/pipeline/config.hpp"
+#include "robicp/pipeline/trace.hpp"
 
 using namespace robicp;
 
@@ -77,13 +78,31 @@ void BM_RegisterReusedReference(benchmark::State& state, const std::string& name
 
 // The study's unit of work: reference and reading filtered, each start prepared once (prepare_start);
 // each benchmark iteration is one align, iterations 2.. of the loop, as every filter configuration runs them.
-void BM_AlignFromSharedStart(benchmark::State& state, const std::string& name) {
-  const Pair& p = pair(name);
-  const auto ref = icp().prepare_reference(p.reference);
-  const PointCloud reading = icp().filter_reading(p.reading, 1);
+struct SharedStarts {
+  std::shared_ptr<const Reference> ref;
+  PointCloud reading;
   std::vector<std::shared_ptr<const PreparedStart>> starts;
-  for (std::uint64_t i = 0; i < 16; ++i) starts.push_back(icp().prepare_start(reading, *ref, start(i)));
-  run(state, [&](std::uint64_t i) { return icp().align(reading, *ref, start(i), starts[i % 16].get()); });
+};
+SharedStarts shared_starts(const std::string& name) {
+  const Pair& p = pair(name);
+  SharedStarts s{icp().prepare_reference(p.reference), icp().filter_reading(p.reading, 1), {}};
+  for (std::uint64_t i = 0; i < 16; ++i) s.starts.push_back(icp().prepare_start(s.reading, *s.ref, start(i)));
+  return s;
+}
+void BM_AlignFromSharedStart(benchmark::State& state, const std::string& name) {
+  const SharedStarts s = shared_starts(name);
+  run(state, [&](std::uint64_t i) { return icp().align(s.reading, *s.ref, start(i), s.starts[i % 16].get()); });
+}
+
+// BM_AlignFromSharedStart with a RegistrationTrace recording every iteration (register --view, Python's
+// iterations=True): what the observer costs when it is asked for.
+void BM_AlignTraced(benchmark::State& state, const std::string& name) {
+  const SharedStarts s = shared_starts(name);
+  run(state, [&](std::uint64_t i) {
+    RegistrationTrace trace;
+    const IterationObserver observer = trace.observer();
+    return icp().align(s.reading, *s.ref, start(i), s.starts[i % 16].get(), &observer);
+  });
 }
 
 // Stage 1 alone on the reference (SurfaceNormal knn 20 + MaxDensity) and on the reading (+ RandomSampling).
@@ -106,6 +125,8 @@ BENCHMARK_CAPTURE(BM_RegisterReusedReference, outdoor, std::string("outdoor"))->
 BENCHMARK_CAPTURE(BM_RegisterReusedReference, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
 BENCHMARK_CAPTURE(BM_AlignFromSharedStart, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
 BENCHMARK_CAPTURE(BM_AlignFromSharedStart, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
+BENCHMARK_CAPTURE(BM_AlignTraced, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
+BENCHMARK_CAPTURE(BM_AlignTraced, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond)->Iterations(kRounds);
 BENCHMARK_CAPTURE(BM_FilterReference, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FilterReading, outdoor, std::string("outdoor"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FilterReference, indoor, std::string("indoor"))->Unit(benchmark::kMillisecond);

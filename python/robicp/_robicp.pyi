@@ -85,6 +85,9 @@ class Result:
     def pairs(self) -> Optional[npt.NDArray[np.int32]]: ...  # (M, 2): reading index, reference index
     @property
     def reading(self) -> Optional[Cloud]: ...  # the filtered reading
+    @property
+    def iterations_trace(self) -> Optional[List[Tuple[npt.NDArray[np.float64], npt.NDArray[np.float32],
+                                                      npt.NDArray[np.int32]]]]: ...  # register(iterations=True)
 
 
 class Pipeline:
@@ -100,9 +103,9 @@ class Pipeline:
     def prepare_reference(self, reference: Cloud, seed: int = 1) -> Reference: ...
     def filter_reading(self, reading: Cloud, seed: int = 1) -> Cloud: ...
     def align(self, filtered_reading: Cloud, reference: Reference, initial: Optional[ArrayLike] = None, *,
-              weights: bool = False) -> Result: ...
+              weights: bool = False, iterations: bool = False) -> Result: ...
     def register(self, reference: Union[Cloud, Reference], reading: Cloud, initial: Optional[ArrayLike] = None, *,
-                 seed: int = 1, weights: bool = False) -> Result: ...
+                 seed: int = 1, weights: bool = False, iterations: bool = False) -> Result: ...
 
 
 __version__: str

@@ -12,6 +12,7 @@
 #include "robicp/error.hpp"
 #include "robicp/pipeline/config.hpp"
 #include "robicp/pipeline/presets.hpp"
+#include "robicp/pipeline/trace.hpp"
 
 namespace py = pybind11;
 
@@ -29,6 +30,7 @@ struct Registered {
   std::vector<int> reading_ids, reference_ids;
   Eigen::ArrayXf weights;
   std::shared_ptr<PointCloud> reading;
+  std::shared_ptr<RegistrationTrace> trace;  // iterations=True: every iteration
 };
 
 // Text with a newline or a colon that is not an existing file is YAML; anything else a path.
@@ -80,9 +82,20 @@ IterationObserver keep_last_iteration(Registered& out) {
   };
 }
 
+// What register and align watch: the last iteration (weights=True) and every one (iterations=True).
+IterationObserver watch(Registered& out, bool weights, bool iterations) {
+  if (iterations) out.trace = std::make_shared<RegistrationTrace>();
+  IterationObserver keep = weights ? keep_last_iteration(out) : nullptr;
+  IterationObserver record = iterations ? out.trace->observer() : nullptr;
+  return [keep, record](const IterationView& v) {
+    if (keep) keep(v);
+    if (record) record(v);
+  };
+}
+
 // The registration of `reading` on `reference` (a Cloud, or a Reference prepared by any pipeline), as the CLI's.
 Registered register_pair(const Icp& icp, py::object reference, std::shared_ptr<PointCloud> reading, py::object initial,
-                         std::uint64_t seed, bool weights) {
+                         std::uint64_t seed, bool weights, bool iterations) {
   const Eigen::Isometry3d T0 = to_transform(initial, "initial");
   std::shared_ptr<const Reference> ref;
   std::shared_ptr<PointCloud> cloud;
@@ -90,10 +103,10 @@ Registered register_pair(const Icp& icp, py::object reference, std::shared_ptr<P
   else if (py::isinstance<PointCloud>(reference)) cloud = reference.cast<std::shared_ptr<PointCloud>>();
   else throw py::type_error("reference must be a robicp.Cloud or a robicp.Reference");
   Registered out;
-  const IterationObserver keep = keep_last_iteration(out);
+  const IterationObserver observer = watch(out, weights, iterations);
   py::gil_scoped_release unlocked;
   if (cloud) ref = icp.prepare_reference(*cloud, Icp::reference_seed(seed));
-  out.result = icp.register_reading(*reading, *ref, T0, seed, weights ? &keep : nullptr);
+  out.result = icp.register_reading(*reading, *ref, T0, seed, weights || iterations ? &observer : nullptr);
   if (cloud) {  // as Icp::operator()
     out.result.times.filter_reference = ref->filter_seconds;
     out.result.times.kdtree = ref->kdtree_seconds;
@@ -108,12 +121,12 @@ std::shared_ptr<PointCloud> filter_reading(const Icp& icp, std::shared_ptr<Point
 }
 
 Registered align(const Icp& icp, std::shared_ptr<PointCloud> filtered, const PreparedReference& reference,
-                 py::object initial, bool weights) {
+                 py::object initial, bool weights, bool iterations) {
   const Eigen::Isometry3d T0 = to_transform(initial, "initial");
   Registered out;
-  const IterationObserver keep = keep_last_iteration(out);
+  const IterationObserver observer = watch(out, weights, iterations);
   py::gil_scoped_release unlocked;
-  out.result = icp.align(*filtered, *reference.ref, T0, nullptr, weights ? &keep : nullptr);
+  out.result = icp.align(*filtered, *reference.ref, T0, nullptr, weights || iterations ? &observer : nullptr);
   return out;
 }
 
@@ -130,20 +143,37 @@ py::dict times_of(const StageTimes& t) {
   return d;
 }
 
+py::array_t<std::int32_t> pairs_array(const std::vector<int>& reading_ids, const std::vector<int>& reference_ids) {
+  py::array_t<std::int32_t> ids({static_cast<py::ssize_t>(reading_ids.size()), py::ssize_t{2}});
+  auto v = ids.mutable_unchecked<2>();
+  for (size_t j = 0; j < reading_ids.size(); ++j) {
+    v(j, 0) = reading_ids[j];
+    v(j, 1) = reference_ids[j];
+  }
+  return ids;
+}
+
 py::object pairs_of(const Registered& r) {
   if (!r.has_pairs) return py::none();
-  py::array_t<std::int32_t> ids({static_cast<py::ssize_t>(r.reading_ids.size()), py::ssize_t{2}});
-  auto v = ids.mutable_unchecked<2>();
-  for (size_t j = 0; j < r.reading_ids.size(); ++j) {
-    v(j, 0) = r.reading_ids[j];
-    v(j, 1) = r.reference_ids[j];
-  }
-  return std::move(ids);
+  return pairs_array(r.reading_ids, r.reference_ids);
 }
 
 py::object weights_of(const Registered& r) {
   if (!r.has_pairs) return py::none();
   return py::array_t<float>(r.weights.size(), r.weights.data());
+}
+
+// iterations=True: per iteration (transform [scale R | t] after it, weights (M,), pairs (M, 2)).
+py::object iterations_of(const Registered& r) {
+  if (!r.trace) return py::none();
+  py::list out;
+  for (const IterationRecord& it : r.trace->iterations()) {
+    Eigen::Matrix4d m = it.transform.matrix();
+    m.topLeftCorner<3, 3>() *= it.scale;
+    out.append(py::make_tuple(to_numpy(m), py::array_t<float>(it.weights.size(), it.weights.data()),
+                              pairs_array(it.reading_ids, it.reference_ids)));
+  }
+  return std::move(out);
 }
 
 std::string result_repr(const Registered& r) {
@@ -183,8 +213,17 @@ void bind_result(py::module_& m) {
       .def_property_readonly("pairs", &pairs_of,
                              "register(..., weights=True): (M, 2) int32, each pair's point in .reading and in the\n"
                              "reference's filtered cloud (Reference.cloud), else None.")
-      .def_property_readonly("reading", [](const Registered& r) { return r.reading; },
-                             "register(..., weights=True): the filtered reading, in its own frame, else None.")
+      .def_property_readonly("reading",
+                             [](const Registered& r) {
+                               if (!r.reading && r.trace && !r.trace->iterations().empty())
+                                 return std::make_shared<PointCloud>(r.trace->reading());
+                               return r.reading;
+                             },
+                             "register(..., weights=True or iterations=True): the filtered reading, in its own\n"
+                             "frame, else None.")
+      .def_property_readonly("iterations_trace", &iterations_of,
+                             "register(..., iterations=True): per ICP iteration a tuple (transform (4, 4) after it,\n"
+                             "weights (M,) float32, pairs (M, 2) int32 as in .pairs), else None.")
       .def("__repr__", &result_repr);
 }
 
@@ -228,16 +267,17 @@ void bind_icp(py::module_& m) {
       .def("prepare_reference", &prepare, py::arg("reference"), py::arg("seed") = 1,
            "Filters the reference and builds its kd-tree once, for many registrations (the GIL is released).")
       .def("register", &register_pair, py::arg("reference"), py::arg("reading"), py::arg("initial") = py::none(),
-           py::kw_only(), py::arg("seed") = 1, py::arg("weights") = false,
+           py::kw_only(), py::arg("seed") = 1, py::arg("weights") = false, py::arg("iterations") = false,
            "Registers `reading` onto `reference` (a Cloud or a Reference) from `initial` (4x4, reading ->\n"
            "reference; None: identity). `seed` seeds the random data filters: the same seed gives the CLI's\n"
            "`robicp register --seed` result bit for bit. weights=True keeps the last iteration's pairs and\n"
-           "weights (Result.pairs, .weights, .reading). The GIL is released while it runs.")
+           "weights (Result.pairs, .weights, .reading); iterations=True every iteration's transform, weights\n"
+           "and pairs (Result.iterations_trace). The GIL is released while it runs.")
       .def("filter_reading", &filter_reading, py::arg("reading"), py::arg("seed") = 1,
            "The reading after the pipeline's reading filters, as register(..., seed=seed) filters it: with\n"
            "align, a sweep over many starts or pipelines filters a reading once.")
       .def("align", &align, py::arg("filtered_reading"), py::arg("reference"), py::arg("initial") = py::none(),
-           py::kw_only(), py::arg("weights") = false,
+           py::kw_only(), py::arg("weights") = false, py::arg("iterations") = false,
            "Registers a reading already filtered (filter_reading) onto a Reference from `initial`:\n"
            "register(ref, reading, T, seed=s) == align(filter_reading(reading, s), prepare_reference(ref, s), T).\n"
            "Raises robicp.Error if the Reference lacks normals this pipeline needs.")
