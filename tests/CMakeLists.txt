@@ -53,7 +53,11 @@ endforeach()
 
 # view.html in headless Chromium (tests/view_page_browser.py, Python's standard library only); skipped
 # without chromium or without three.js in the build.
-find_program(ROBICP_PYTHON3 python3)
+if(Python_EXECUTABLE)
+  set(ROBICP_PYTHON3 ${Python_EXECUTABLE})
+else()
+  find_program(ROBICP_PYTHON3 python3)
+endif()
 if(TARGET robicp_cli AND ROBICP_PYTHON3)
   add_test(NAME view_page_browser
            COMMAND ${ROBICP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view_page_browser.py $<TARGET_FILE:robicp_cli>

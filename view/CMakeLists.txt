@@ -35,7 +35,8 @@ if(ROBICP_VIEW_HTML AND ROBICP_NPM)
   set(npm_dir ${CMAKE_CURRENT_BINARY_DIR}/npm)
   set(three_dir ${npm_dir}/node_modules/three)
   add_custom_command(OUTPUT ${three_dir}/build/three.module.min.js
-    COMMAND ${ROBICP_NPM} install --no-audit --no-fund --no-save --prefix ${npm_dir} three@${ROBICP_THREE_VERSION}
+    COMMAND ${CMAKE_COMMAND} -DNPM=${ROBICP_NPM} -DNPM_DIR=${npm_dir} -DVERSION=${ROBICP_THREE_VERSION}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/fetch_three.cmake
     COMMENT "npm: three@${ROBICP_THREE_VERSION} for view.html" VERBATIM)
   add_custom_target(robicp_three DEPENDS ${three_dir}/build/three.module.min.js)
   add_dependencies(robicp_view robicp_three)
