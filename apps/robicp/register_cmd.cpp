@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include "commands.hpp"
@@ -24,6 +26,7 @@ struct RegisterOptions {
   std::uint64_t seed = 1;
   Index view_points = 200000;
   int view_size = 360;
+  int threads = 0;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -100,17 +103,6 @@ void inspect_and_log(const Pipeline& p, const CommandTimes& times, const std::st
   append_to(p.logging.warning_file, warnings);
 }
 
-// What Icp::operator() does, with an observer on the loop when one is given.
-Result register_clouds(const Icp& icp, const PointCloud& reading, const PointCloud& reference,
-                       const Eigen::Isometry3d& initial, std::uint64_t seed, const IterationObserver* observer) {
-  const auto ref = icp.prepare_reference(reference, Icp::reference_seed(seed));
-  Result r = icp.register_reading(reading, *ref, initial, seed, observer);
-  r.times.filter_reference = ref->filter_seconds;
-  r.times.kdtree = ref->kdtree_seconds;
-  r.times.total += ref->filter_seconds + ref->kdtree_seconds;
-  return r;
-}
-
 void write_outputs(const RegisterOptions& o, const PointCloud& reading, const Result& r) {
   if (!o.output.empty()) write_transform(o.output, r.matrix());
   if (o.aligned.empty()) return;
@@ -124,12 +116,13 @@ void write_outputs(const RegisterOptions& o, const PointCloud& reading, const Re
 int run_config(const RegisterOptions& o, const std::string& config, const PointCloud& reference,
                const PointCloud& reading, double read_seconds, std::vector<view::TracedRun>& traced) {
   const Clock::time_point t0 = Clock::now();
-  const Icp icp(config.empty() ? default_pipeline() : load_pipeline(config));
+  Icp icp(config.empty() ? default_pipeline() : load_pipeline(config));
+  icp.set_threads(o.threads);
   const double pipeline_seconds = seconds_since(t0);
   const Eigen::Isometry3d initial = o.initial.empty() ? Eigen::Isometry3d::Identity() : read_transform(o.initial);
   view::TracedRun run{config.empty() ? "default" : config, {}, {}, initial};
   const IterationObserver observer = run.trace.observer();
-  run.result = register_clouds(icp, reading, reference, initial, o.seed, o.view.empty() ? nullptr : &observer);
+  run.result = icp(reading, reference, initial, o.seed, o.view.empty() ? nullptr : &observer);
   const Result& r = run.result;
   const CommandTimes times{pipeline_seconds, read_seconds, r.times};
   const auto [text, warnings] = report(r, times);
@@ -143,8 +136,12 @@ int run_config(const RegisterOptions& o, const std::string& config, const PointC
 
 int run(const RegisterOptions& o) {
   const Clock::time_point t1 = Clock::now();
-  const PointCloud reference = read_cloud(o.reference);
+  // The two files at once where there are two threads (a failure of either is rethrown here).
+  const bool two_threads = o.threads > 1 || (o.threads <= 0 && std::thread::hardware_concurrency() > 1);
+  std::future<PointCloud> reference_read =
+      std::async(two_threads ? std::launch::async : std::launch::deferred, read_cloud, o.reference);
   const PointCloud reading = read_cloud(o.reading);
+  const PointCloud reference = reference_read.get();
   const double read_seconds = seconds_since(t1);
   std::vector<view::TracedRun> traced;
   int rc = 0;
@@ -169,6 +166,8 @@ void add_register_command(CLI::App& app) {
   cmd->add_option("--view-points", opt->view_points, "points in view.html, all clouds together")->capture_default_str();
   cmd->add_option("--view-size", opt->view_size, "pixels of a panel of registration.png")->capture_default_str();
   cmd->add_option("--seed", opt->seed, "seed of the random data filters")->capture_default_str();
+  cmd->add_option("-j,--threads", opt->threads, "threads (0: every core); the result is the same for any count")
+      ->capture_default_str();
   cmd->callback([opt] {
     const int rc = run(*opt);
     if (rc != 0) throw CLI::RuntimeError(rc);
