@@ -35,6 +35,9 @@ foreach(src ${ROBICP_TESTS})
     if(stage MATCHES "^study")
       target_link_libraries(${name} PRIVATE robicp_study)
     endif()
+    if(stage MATCHES "^view")
+      target_link_libraries(${name} PRIVATE robicp_view)
+    endif()
     if(stage MATCHES "^mapping")
       target_link_libraries(${name} PRIVATE robicp_mapping)
     endif()
@@ -48,3 +51,17 @@ foreach(src ${ROBICP_TESTS})
                                              ROBICP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# view.html in headless Chromium (tests/view_page_browser.py, Python's standard library only); skipped
+# without chromium or without three.js in the build.
+if(Python_EXECUTABLE)
+  set(ROBICP_PYTHON3 ${Python_EXECUTABLE})
+else()
+  find_program(ROBICP_PYTHON3 python3)
+endif()
+if(TARGET robicp_cli AND ROBICP_PYTHON3)
+  add_test(NAME view_page_browser
+           COMMAND ${ROBICP_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view_page_browser.py $<TARGET_FILE:robicp_cli>
+                   ${CMAKE_CURRENT_BINARY_DIR}/view_page_browser)
+  set_tests_properties(view_page_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -334,7 +334,7 @@ Result Icp::register_reading(const PointCloud& reading, const Reference& ref, co
 }
 
 Result Icp::operator()(const PointCloud& reading, const PointCloud& reference, const Eigen::Isometry3d& initial,
-                       std::uint64_t seed) const {
+                       std::uint64_t seed, const IterationObserver* observer) const {
   const ThreadBudget budget(threads_);
   const auto t0 = Clock::now();
   std::shared_ptr<const Reference> ref;
@@ -345,7 +345,7 @@ Result Icp::operator()(const PointCloud& reading, const PointCloud& reference, c
     if (c == 0) ref = prepare_reference(reference, reference_seed(seed));
     else filtered = filter_reading(reading, reading_seed(seed), &reading_seconds);
   });
-  Result r = align(filtered, *ref, initial);
+  Result r = align(filtered, *ref, initial, nullptr, observer);
   r.times.filter_reading = reading_seconds;
   r.times.filter_reference = ref->filter_seconds;
   r.times.kdtree = ref->kdtree_seconds;

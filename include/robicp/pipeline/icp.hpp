@@ -111,9 +111,10 @@ class Icp {
   Result register_reading(const PointCloud& reading, const Reference& reference,
                           const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1,
                           const IterationObserver* observer = nullptr) const;
-  // All of it: filters both clouds (at once, given two threads), builds the tree, aligns.
+  // All of it: filters both clouds (at once, given two threads), builds the tree, aligns (`observer` as align).
   Result operator()(const PointCloud& reading, const PointCloud& reference,
-                    const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1) const;
+                    const Eigen::Isometry3d& initial = Eigen::Isometry3d::Identity(), std::uint64_t seed = 1,
+                    const IterationObserver* observer = nullptr) const;
   // The seeds operator() and register_reading give prepare_reference and filter_reading for their own seed.
   static std::uint64_t reference_seed(std::uint64_t seed);
   static std::uint64_t reading_seed(std::uint64_t seed);
