@@ -20,16 +20,8 @@ option(ROBICP_BUILD_PYTHON "Build the Python package robicp (pybind11)" ${pybind
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(yaml-cpp REQUIRED)
-# One registration on several cores (src/util/parallel.cpp): the compiler's OpenMP runtime (GCC's libgomp;
-# Clang needs libomp-dev). Without one, registrations run on one thread, with the same results.
-find_package(OpenMP)
-if(OpenMP_CXX_FOUND)
-  # Linked through -fopenmp: the runtime's archive under -static (the CLI), its shared library otherwise.
-  set_property(TARGET OpenMP::OpenMP_CXX PROPERTY INTERFACE_LINK_LIBRARIES ${OpenMP_CXX_FLAGS})
-else()
-  message(STATUS "robicp: no OpenMP: one thread per registration")
-  add_library(OpenMP::OpenMP_CXX INTERFACE IMPORTED)
-endif()
+# One registration on several cores: src/util/parallel.cpp's pool of threads.
+find_package(Threads REQUIRED)
 
 # The robicp tool links statically where the archives of its libraries exist: a dynamic one spends more time
 # in the loader (resolving libstdc++, yaml-cpp and SQLite symbols) than a registration of two small scans takes.
@@ -72,9 +64,6 @@ foreach(part ${ROBICP_PARTS})
                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # private headers across stages
   target_link_libraries(robicp_${part} PUBLIC Eigen3::Eigen PRIVATE nanoflann::nanoflann yaml-cpp)
   target_compile_options(robicp_${part} PRIVATE -Wall -Wextra)
-  if(part STREQUAL "core")
-    target_link_libraries(robicp_${part} PRIVATE OpenMP::OpenMP_CXX)
-  endif()
   list(APPEND ROBICP_OBJECTS $<TARGET_OBJECTS:robicp_${part}>)
 endforeach()
 # The kd-tree's searches have an AVX2 copy, chosen at run time (src/matching/search_avx2.cpp), on x86-64 only.
@@ -97,7 +86,7 @@ add_library(robicp::robicp ALIAS robicp)
 target_include_directories(robicp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(robicp PUBLIC Eigen3::Eigen PRIVATE yaml-cpp OpenMP::OpenMP_CXX)
+target_link_libraries(robicp PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Threads::Threads)
 
 # Apart from the library: helpers (progress bar, gnuplot runner), scan sources and the simulator, the study,
 # mapping, the views (PNG, HTML) of a registration, the CLI. Mapping reads datasets, never the study.

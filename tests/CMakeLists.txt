@@ -28,7 +28,7 @@ foreach(src ${ROBICP_TESTS})
     if(stage STREQUAL "outliers")
       target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src/pipeline/presets.cpp)
     endif()
-    target_link_libraries(${name} PRIVATE Eigen3::Eigen nanoflann::nanoflann yaml-cpp OpenMP::OpenMP_CXX GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE Eigen3::Eigen nanoflann::nanoflann yaml-cpp Threads::Threads GTest::gtest_main)
     target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)  # stage tests may test private headers
   else()
     target_link_libraries(${name} PRIVATE robicp robicp_datasets GTest::gtest_main)

@@ -1,7 +1,7 @@
 #pragma once
-// Work split into fixed chunks, run on the threads the calling thread may use (Icp::set_threads). The chunks do
-// not depend on the thread count and each writes only its own outputs, so the results are the same bits
-// whatever the number of threads.
+// Work split into fixed chunks, run on the threads the calling thread may use (Icp::set_threads) from one pool
+// of persistent threads. The chunks do not depend on the thread count and each writes only its own outputs, so
+// the results are the same bits whatever the number of threads.
 #include <algorithm>
 #include <functional>
 
