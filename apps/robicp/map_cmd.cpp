@@ -5,13 +5,31 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "robicp/error.hpp"
 #include "robicp/mapping/plot.hpp"
 #include "robicp/mapping/run.hpp"
+#include "robicp/view/page.hpp"
 
 namespace robicp::cli {
 
+namespace {
+struct MapView {
+  std::string dir;
+  int scan = 1;
+  Index points = 200000;
+};
+
+// `map --view DIR`: the chosen scan's registration onto the map as it was, as `register --view` draws one.
+void write_map_view(const MapView& v, const std::optional<mapping::TracedScan>& traced) {
+  if (!traced) throw Error("--view-scan " + std::to_string(v.scan) + ": that scan was not registered onto a map");
+  const view::TracedRun run{"scan " + std::to_string(traced->index), traced->trace, traced->result, traced->prior};
+  std::fputs(view::write_views(v.dir, traced->map_points, {run}, {v.points, ""}).c_str(), stderr);
+}
+}  // namespace
+
 void add_map_commands(CLI::App& app) {
   auto o = std::make_shared<mapping::MapOptions>();
+  auto v = std::make_shared<MapView>();
   CLI::App* map = app.add_subcommand("map", "Scan-to-map ICP mapping along a sequence with a moving-window map");
   map->add_option("--sequence", o->sequence, "sim:route, eth:DIR, kitti:DIR (velodyne/, poses.txt, calib.txt), list:POSEFILE")->required();
   map->add_option("--config", o->config, "pipeline YAML (default: Table II's stages with Cauchy MAD 0.8, the reading thinned to 30 % first)")->check(CLI::ExistingFile);
@@ -30,7 +48,14 @@ void add_map_commands(CLI::App& app) {
   map->add_option("-j,--threads", o->mapper.threads, "threads of each scan's registration (0: every core); the same map for any count")
       ->capture_default_str();
   map->add_flag("!--no-progress", o->progress, "no progress bar");
-  map->callback([o] { mapping::run_map(*o); });
+  map->add_option("--view", v->dir, "write DIR/registration.png and DIR/view.html of one scan's registration onto the map");
+  map->add_option("--view-scan", v->scan, "the scan --view shows (0-based; scan 0 starts the map)")->capture_default_str();
+  map->add_option("--view-points", v->points, "points in view.html, all clouds together")->capture_default_str();
+  map->callback([o, v] {
+    if (!v->dir.empty()) o->mapper.trace_scan = v->scan;
+    const std::optional<mapping::TracedScan> traced = mapping::run_map(*o);
+    if (!v->dir.empty()) write_map_view(*v, traced);
+  });
 
   auto e = std::make_shared<std::pair<std::string, std::string>>();
   auto seg = std::make_shared<double>(10);

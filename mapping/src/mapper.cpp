@@ -49,6 +49,19 @@ Eigen::Isometry3d Mapper::predict(const Eigen::Isometry3d& odo_prev, const Eigen
   return rigid(records_.back().pose * rigid(odo_prev.inverse() * odo_cur));
 }
 
+// The scan's registration, recorded when it is MapperOptions::trace_scan.
+Result Mapper::align(const PointCloud& reading, const Reference& reference, const ScanRecord& r) {
+  if (r.index != options_.trace_scan) return icp_.align(reading, reference, r.prior);
+  TracedScan t;
+  t.index = r.index;
+  t.prior = r.prior;
+  t.map_points = map_.cloud().points;
+  const IterationObserver observer = t.trace.observer();
+  t.result = icp_.align(reading, reference, r.prior, nullptr, &observer);
+  traced_ = std::move(t);
+  return traced_->result;
+}
+
 const ScanRecord& Mapper::add(const PointCloud& scan, const Eigen::Isometry3d& prior) {
   const auto t0 = Clock::now();
   ScanRecord r;
@@ -62,7 +75,7 @@ const ScanRecord& Mapper::add(const PointCloud& scan, const Eigen::Isometry3d& p
     r.status = "first";
   } else {
     const auto reference = icp_.index_reference(map_.cloud());
-    const Result res = icp_.align(reading, *reference, r.prior);
+    const Result res = align(reading, *reference, r);
     r.iterations = res.iterations;
     r.status = to_string(res.status);
     r.degenerate = res.degenerate;

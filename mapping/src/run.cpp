@@ -79,7 +79,7 @@ void print_summary(const Mapper& mapper, int n, const std::string& name) {
 }
 }  // namespace
 
-void run_map(MapOptions o) {
+std::optional<TracedScan> run_map(MapOptions o) {
   const auto seq = open_sequence(o.sequence, o.seed);
   const int n = o.scans > 0 ? std::min(o.scans, seq->size()) : seq->size();
   if (n < 1) throw Error(o.sequence + ": no scan");
@@ -107,6 +107,7 @@ void run_map(MapOptions o) {
     std::fprintf(stderr, "robicp: warning: no plot: %s\n", e.what());
   }
   std::printf("wrote %s/{trajectory.tum, ground_truth.tum, scans.csv, map.ply, trajectory.png}\n", o.out.c_str());
+  return mapper.traced();
 }
 
 std::vector<Eigen::Isometry3d> read_trajectory(const std::string& tum_path) {

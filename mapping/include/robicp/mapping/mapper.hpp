@@ -9,6 +9,7 @@
 
 #include "robicp/mapping/local_map.hpp"
 #include "robicp/pipeline/icp.hpp"
+#include "robicp/pipeline/trace.hpp"
 
 namespace robicp::mapping {
 
@@ -22,6 +23,16 @@ struct MapperOptions {
   double max_speed_m = 2.0;
   std::uint64_t seed = 1;
   int threads = 1;  // of each scan's registration (Icp::set_threads; 0: every core): the same map for any count
+  int trace_scan = -1;  // the scan whose registration is recorded iteration by iteration (Mapper::traced)
+};
+
+// One scan's registration onto the map, recorded (MapperOptions::trace_scan): for `map --view`.
+struct TracedScan {
+  int index = 0;
+  RegistrationTrace trace;
+  Result result;
+  Eigen::Isometry3d prior = Eigen::Isometry3d::Identity();
+  Matrix3Xf map_points;  // the map it was registered onto (world frame)
 };
 
 // What happened to one scan.
@@ -53,12 +64,16 @@ class Mapper {
 
   const std::vector<ScanRecord>& records() const { return records_; }
   const LocalMap& map() const { return map_; }
+  // The recorded registration of MapperOptions::trace_scan, once that scan was registered onto a map.
+  const std::optional<TracedScan>& traced() const { return traced_; }
 
  private:
+  Result align(const PointCloud& reading, const Reference& reference, const ScanRecord& r);
   Icp icp_;
   MapperOptions options_;
   LocalMap map_;
   std::vector<ScanRecord> records_;
+  std::optional<TracedScan> traced_;
 };
 
 }  // namespace robicp::mapping

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include "robicp/mapping/mapper.hpp"
@@ -27,7 +28,8 @@ struct MapOptions {
 
 // Maps the sequence and writes out/{trajectory.tum, ground_truth.tum, scans.csv, map.ply, trajectory.png}
 // (no plot, with a warning, without gnuplot). Throws robicp::Error on a bad sequence, config or odometry.
-void run_map(MapOptions o);
+// Returns the recorded registration of o.mapper.trace_scan, if that scan was registered onto a map.
+std::optional<TracedScan> run_map(MapOptions o);
 
 // The poses of a TUM trajectory file, in order.
 std::vector<Eigen::Isometry3d> read_trajectory(const std::string& tum_path);
