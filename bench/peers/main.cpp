@@ -1,4 +1,5 @@
-// bench/peers: robicp, Open3D and PCL side by side on the same pairs, starts and clouds, on one thread.
+// bench/peers: robicp, Open3D, PCL (and small_gicp where built) side by side on the same pairs, starts and
+// clouds, on one thread or --threads N.
 // For each pair: robicp's reference filters once (the peers get the filtered reference and compute their
 // own normals, knn 20, as robicp's matched rows do on the same points); for each start: robicp's reading
 // filters once (the peers get that filtered reading), then every method from the same perturbed start,
@@ -23,7 +24,7 @@
 namespace {
 
 const char* const kUsage =
-    "peers: robicp, Open3D and PCL on the same pairs, starts and clouds, one thread (docs/peers.md)\n"
+    "peers: robicp, Open3D, PCL and small_gicp on the same pairs, starts and clouds (docs/peers.md)\n"
     "  --starts N          perturbed starts per pair (32)\n"
     "  --pairs K           pairs per pair type (2)\n"
     "  --seed S            seed of pairs, starts and sampling (1)\n"
@@ -33,10 +34,19 @@ const char* const kUsage =
     "  --normals own|robicp  the peers estimate their reference normals (own) or take robicp matched's\n"
     "  --min-diff-trans M  robicp matched's and PCL's stopping translation step, m (0.001)\n"
     "  --min-diff-rot RAD  robicp matched's and PCL's stopping rotation step, rad (0.001)\n"
-    "  --libraries LIST    which to run, comma-separated, robicp included (robicp,open3d,pcl)\n"
+    "  --libraries LIST    which to run, comma-separated, robicp included (robicp,open3d,pcl[,small_gicp])\n"
+    "  --threads N         threads of one registration: robicp, Open3D, small_gicp; PCL has one (1)\n"
     "  --matched-stop peers|steps|open3d  robicp matched stops as Open3D does where it runs Open3D's\n"
     "                      algorithm (L2, L1, Cauchy, Max. Dist.) and on the steps elsewhere (peers), on the steps\n"
     "                      everywhere, or as Open3D does everywhere\n";
+
+std::set<std::string> all_libraries() {
+#ifdef ROBICP_HAVE_SMALL_GICP
+  return {"robicp", "open3d", "pcl", "small_gicp"};
+#else
+  return {"robicp", "open3d", "pcl"};
+#endif
+}
 
 struct Options {
   int starts = 32, pairs = 2;
@@ -45,7 +55,8 @@ struct Options {
   double max_correspondence = 1.5;
   bool robicp_normals = false;  // the peers take robicp's reference normals instead of estimating their own
   double min_diff_translation = 1e-3, min_diff_rotation = 1e-3;  // robicp matched's and PCL's stopping steps
-  std::set<std::string> libraries = {"robicp", "open3d", "pcl"};
+  std::set<std::string> libraries = all_libraries();
+  int threads = 1;
   peers::PeerSettings::Stop matched_stop = peers::PeerSettings::Stop::Peers;
 };
 
@@ -53,8 +64,8 @@ std::set<std::string> parse_libraries(const std::string& list) {
   std::set<std::string> out;
   std::stringstream in(list);
   for (std::string name; std::getline(in, name, ',');) {
-    if (name != "robicp" && name != "open3d" && name != "pcl")
-      throw std::runtime_error("--libraries: '" + name + "' is not one of robicp, open3d, pcl");
+    if (!all_libraries().count(name))
+      throw std::runtime_error("--libraries: '" + name + "' is not one of the libraries built in (see --help)");
     out.insert(name);
   }
   if (!out.count("robicp")) throw std::runtime_error("--libraries: robicp is the baseline of every comparison; list it");
@@ -87,6 +98,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--min-diff-trans") o.min_diff_translation = positive(a, v);
     else if (a == "--min-diff-rot") o.min_diff_rotation = positive(a, v);
     else if (a == "--libraries") o.libraries = parse_libraries(v);
+    else if (a == "--threads") o.threads = static_cast<int>(positive(a, v));
     else if (a == "--matched-stop") {
       const std::string stop = v;
       if (stop == "peers") o.matched_stop = peers::PeerSettings::Stop::Peers;
@@ -134,6 +146,7 @@ peers::PeerSettings settings_of(const Options& o) {
   settings.min_diff_translation = o.min_diff_translation;
   settings.min_diff_rotation = o.min_diff_rotation;
   settings.matched_stop = o.matched_stop;
+  settings.threads = o.threads;
   return settings;
 }
 
@@ -191,14 +204,18 @@ void write_tables(const Options& o, const std::vector<peers::Method>& methods, c
 }  // namespace
 
 int main(int argc, char** argv) try {
-  setenv("OMP_NUM_THREADS", "1", 1);  // Open3D parallelises normals and correspondence search with OpenMP
-  omp_set_num_threads(1);
   const Options o = parse(argc, argv);
+  // Open3D parallelises normals and correspondence search with OpenMP's default team.
+  setenv("OMP_NUM_THREADS", std::to_string(o.threads).c_str(), 1);
+  omp_set_num_threads(o.threads);
   const peers::PeerSettings settings = settings_of(o);
   peers::RobicpRunner robicp(settings);
   std::vector<std::unique_ptr<peers::Peer>> peer_list;
   if (o.libraries.count("open3d")) peer_list.push_back(peers::make_open3d_peer(settings));
   if (o.libraries.count("pcl")) peer_list.push_back(peers::make_pcl_peer(settings));
+#ifdef ROBICP_HAVE_SMALL_GICP
+  if (o.libraries.count("small_gicp")) peer_list.push_back(peers::make_small_gicp_peer(settings));
+#endif
   std::vector<peers::Method> methods;
   const std::vector<Slot> table = slots(robicp, peer_list, methods);
 

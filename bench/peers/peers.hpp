@@ -1,5 +1,5 @@
 #pragma once
-// Side-by-side benchmark of robicp, Open3D and PCL: the shared types of the program and its peer adapters.
+// Side-by-side benchmark of robicp and its peers: the shared types of the program and its peer adapters.
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
@@ -15,7 +15,7 @@ enum class Variant { Peer, Paper, Matched };
 // One registration method: a library with one outlier treatment, grouped by the paper's filter family.
 struct Method {
   std::string family;    // "L2", "Cauchy", "Trim", ...: rows of one family are compared with each other
-  std::string library;   // "robicp", "open3d", "pcl"
+  std::string library;   // "robicp", "open3d", "pcl", "small_gicp"
   std::string settings;  // what it is exactly, e.g. "CauchyLoss k=0.20, max corr 1.5 m"
   Variant variant = Variant::Peer;
 };
@@ -39,6 +39,9 @@ struct PeerSettings {
   // 1e-6 / 1e-6, where robicp runs Open3D's algorithm: L2, L1, Cauchy, Max. Dist.; the steps otherwise),
   // on the steps in every family, or on Open3D's criteria in every family.
   enum class Stop { Peers, Steps, Open3d } matched_stop = Stop::Peers;
+  // Threads of one registration where a library has them: robicp (Icp::set_threads), Open3D (OpenMP),
+  // small_gicp (its OpenMP reduction); PCL's ICP has one.
+  int threads = 1;
 };
 
 // A peer library: its methods, a reference prepared once per pair (normals, kd-tree; not timed), and one
@@ -57,6 +60,7 @@ class Peer {
 std::unique_ptr<Peer> make_open3d_peer(const PeerSettings& settings);
 std::vector<std::string> open3d_families();  // the families Open3D has a row in
 std::unique_ptr<Peer> make_pcl_peer(const PeerSettings& settings);
+std::unique_ptr<Peer> make_small_gicp_peer(const PeerSettings& settings);  // built with ROBICP_SMALL_GICP_DIR
 
 // robicp, two methods per family, paper then matched:
 //  - paper: the paper's pipeline (default_pipeline: knn 3, no distance gate) with the Table III filter;

@@ -117,6 +117,7 @@ RobicpRunner::RobicpRunner(const PeerSettings& settings) : impl_(std::make_uniqu
     methods_.push_back({c.family, "robicp", describe(f, c.name) + weights + gate + ", point-to-plane" +
                         (like_open3d ? ", Open3D's stop" : ", stop on steps"), Variant::Matched});
   }
+  for (const auto& icp : impl_->icps) icp->set_threads(settings.threads);  // the same bits for any count
 }
 
 RobicpRunner::~RobicpRunner() = default;
