@@ -110,7 +110,9 @@ class SmallGicpPeer : public Peer {
             "matched: the same)",
             "small_gicp: Levenberg-Marquardt steps (its default optimizer), stops when one step is below 1 mm and "
             "1 mrad (TerminationCriteria) or at 40 iterations",
-            "small_gicp: Huber and Cauchy only, fixed widths set to Open3D's k (no MAD scale); no trimming"};
+            "small_gicp: Huber and Cauchy only, fixed widths set to Open3D's k (no MAD scale); no trimming",
+            "small_gicp: PointToPlaneICPFactor minimises sum_k (n_k r_k)^2 (normal times residual per axis), not "
+            "(n . r)^2 as robicp, Open3D and PCL"};
   }
 
  private:
