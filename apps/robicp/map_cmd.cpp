@@ -8,6 +8,7 @@
 #include "robicp/error.hpp"
 #include "robicp/mapping/plot.hpp"
 #include "robicp/mapping/run.hpp"
+#include "robicp/util/memory.hpp"
 #include "robicp/view/page.hpp"
 
 namespace robicp::cli {
@@ -52,6 +53,7 @@ void add_map_commands(CLI::App& app) {
   map->add_option("--view-scan", v->scan, "the scan --view shows (0-based; scan 0 starts the map)")->capture_default_str();
   map->add_option("--view-points", v->points, "points in view.html, all clouds together")->capture_default_str();
   map->callback([o, v] {
+    share_main_heap_between_threads();
     if (!v->dir.empty()) o->mapper.trace_scan = v->scan;
     const std::optional<mapping::TracedScan> traced = mapping::run_map(*o);
     if (!v->dir.empty()) write_map_view(*v, traced);

@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/pipeline/config.hpp"
+#include "robicp/util/memory.hpp"
 #include "robicp/util/transform_file.hpp"
 #include "robicp/view/page.hpp"
 
@@ -135,6 +136,7 @@ int run_config(const RegisterOptions& o, const std::string& config, const PointC
 }
 
 int run(const RegisterOptions& o) {
+  share_main_heap_between_threads();
   const Clock::time_point t1 = Clock::now();
   // The two files at once where there are two threads (a failure of either is rethrown here).
   const bool two_threads = o.threads > 1 || (o.threads <= 0 && std::thread::hardware_concurrency() > 1);

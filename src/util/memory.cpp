@@ -118,6 +118,12 @@ void retain_freed_memory() {
 // that nothing reads.
 void* small_page_heap = nullptr;
 
+void share_main_heap_between_threads() {
+#if defined(__GLIBC__)
+  mallopt(M_ARENA_MAX, 1);
+#endif
+}
+
 void map_heap_in_huge_pages(std::size_t bytes) {
 #if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
   constexpr std::uintptr_t huge = 2u << 20;  // the x86-64 and arm64 (4 KiB granule) huge page

@@ -40,5 +40,9 @@ void retain_freed_memory();
 // one about 0.3 us per 4 KiB (measured), which was a third of a `robicp register` on two 25 000 point scans.
 // Call once, at start-up, after retain_freed_memory (which keeps the heap from being trimmed).
 void map_heap_in_huge_pages(std::size_t bytes);
+// Every thread allocates from the main heap (glibc: one arena), so that the threads of one registration get its
+// huge pages too (a thread's own arena has 4 KiB pages: a second thread filtering a cloud ran 2x slower). For
+// commands that run one registration at a time on several threads, not for the study's many registrations.
+void share_main_heap_between_threads();
 
 }  // namespace robicp
