@@ -122,7 +122,7 @@ TEST(StudyCrash, FullDiskStopsAtTheFailingWriteAndLosesNothing) {
   const std::string db = fresh_path("full.db"), err = fresh_path("full.err");
   const int code = wait_exit(start_study(db, [] {
     std::signal(SIGXFSZ, SIG_IGN);  // the write then fails with EFBIG instead of killing the process
-    const rlimit limit{160 * 1024, 160 * 1024};
+    const rlimit limit{400 * 1024, 400 * 1024};  // past the first commits (the WAL holds the plan, claims and heartbeats too)
     setrlimit(RLIMIT_FSIZE, &limit);
   }, err));
   const std::string message = read_text(err);
