@@ -30,7 +30,7 @@ constexpr int kSpins = 20000;
 
 // The job of one parallel loop: chunks taken in turn by whoever is free, the caller included.
 struct Job {
-  const std::function<void(Index)>* fn = nullptr;
+  ChunkTask task{};
   Index chunks = 0;
   int helpers = 0;  // pool threads that may join
   std::atomic<Index> next{0}, done{0};
@@ -41,7 +41,7 @@ struct Job {
   void work() {
     for (Index c; (c = next.fetch_add(1)) < chunks; done.fetch_add(1)) {
       try {
-        (*fn)(c);
+        task.run(task.context, c);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -132,10 +132,10 @@ ThreadBudget::ThreadBudget(int threads) : previous_(t_budget) {
 
 ThreadBudget::~ThreadBudget() { t_budget = previous_; }
 
-void parallel_chunks(Index chunks, const std::function<void(Index)>& fn) {
+void run_chunks(Index chunks, ChunkTask task) {
   const int threads = static_cast<int>(std::min<Index>(t_budget, chunks));
   Job job;
-  job.fn = &fn;
+  job.task = task;
   job.chunks = chunks;
   job.helpers = threads - 1;
   if (threads <= 1 || Pool::instance().size() == 0 || !Pool::instance().run(job)) job.work();

@@ -3,7 +3,6 @@
 // of persistent threads. The chunks do not depend on the thread count and each writes only its own outputs, so
 // the results are the same bits whatever the number of threads.
 #include <algorithm>
-#include <functional>
 
 #include "robicp/cloud.hpp"
 
@@ -28,9 +27,20 @@ class ThreadBudget {
 // Every core of the machine (the affinity mask's).
 int hardware_threads();
 
+// A chunk's work without its type: run(context, chunk). No std::function: the ICP loop calls this every
+// iteration and must not allocate.
+struct ChunkTask {
+  void (*run)(const void* context, Index chunk);
+  const void* context;
+};
+void run_chunks(Index chunks, ChunkTask task);
+
 // fn(c) for every chunk c in [0, chunks), each once, on up to thread_budget() threads. An exception thrown by
 // fn is rethrown here (the first one).
-void parallel_chunks(Index chunks, const std::function<void(Index)>& fn);
+template <class Fn>
+void parallel_chunks(Index chunks, const Fn& fn) {
+  run_chunks(chunks, {[](const void* f, Index c) { (*static_cast<const Fn*>(f))(c); }, &fn});
+}
 
 // The chunk count of n items in chunks of `size`.
 inline Index chunk_count(Index n, Index size) { return (n + size - 1) / size; }
