@@ -1,0 +1,112 @@
+// The consensus reference of a pair without ground truth (tune/consensus.hpp), against the truth the test knows.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "robicp/error.hpp"
+#include "robicp/tune/consensus.hpp"
+#include "robicp/util/random.hpp"
+#include "support/test_support.hpp"
+
+namespace robicp {
+namespace {
+
+constexpr double kDeg = 180 / 3.14159265358979323846;
+
+Eigen::Isometry3d truth() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = (Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  t.translation() = Eigen::Vector3d(0.8, -0.4, 0.1);
+  return t;
+}
+
+// The room sampled twice independently: the reading is the second sampling seen from truth() (reading ->
+// reference), with 5 mm noise on both.
+struct RoomPair {
+  PointCloud reference, reading;
+};
+RoomPair room_pair(int n) {
+  RoomPair p{test::make_room(n, 11), test::make_room(n, 12)};
+  p.reading.transform(truth().inverse());
+  test::add_noise(p.reference, 0.005, 13);
+  test::add_noise(p.reading, 0.005, 14);
+  return p;
+}
+
+// A start 0.5 m and 10 degrees off the truth.
+Eigen::Isometry3d start_off_truth() {
+  Eigen::Isometry3d off = Eigen::Isometry3d::Identity();
+  off.linear() = Eigen::AngleAxisd(10 / kDeg, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  off.translation() = Eigen::Vector3d(0.3, 0.4, 0).normalized() * 0.5;
+  return truth() * off;
+}
+
+void expect_near_truth(const tune::Consensus& c, double metres, double degrees) {
+  EXPECT_LE(translation_error(truth(), c.transform), metres);
+  EXPECT_LE(rotation_error(truth(), c.transform) * kDeg, degrees);
+}
+
+TEST(TuneConsensus, WithinOneCentimetreOfTheTruthFromAStartHalfAMetreOff) {
+  const RoomPair p = room_pair(4000);
+  const tune::Consensus c = tune::consensus_transform(p.reference, p.reading, start_off_truth(), {});
+  expect_near_truth(c, 0.01, 0.1);
+  EXPECT_EQ(c.total, 14 * 16);  // every paper filter from every start
+  EXPECT_GE(c.share(), 0.6) << c.agreeing << " of " << c.total;  // an easy pair: most runs agree
+}
+
+TEST(TuneConsensus, SameBitsOnOneAndTwoThreads) {
+  const RoomPair p = room_pair(2000);
+  tune::ConsensusOptions o;
+  o.starts = 6;
+  o.filters = {{"Cauchy MAD", 0.8}, {"Trim", 0.68}, {"L2", std::nan("")}, {"Welsch MAD", std::nan("")}};
+  o.threads = 1;
+  const tune::Consensus one = tune::consensus_transform(p.reference, p.reading, start_off_truth(), o);
+  o.threads = 2;
+  const tune::Consensus two = tune::consensus_transform(p.reference, p.reading, start_off_truth(), o);
+  EXPECT_TRUE(one.transform.matrix() == two.transform.matrix()) << one.transform.matrix() << "\n" << two.transform.matrix();
+  EXPECT_EQ(one.agreeing, two.agreeing);
+  EXPECT_EQ(one.total, 4 * 6);
+}
+
+TEST(TuneConsensus, ThirtyPercentGrossOutliersInTheReading) {
+  RoomPair p = room_pair(4000);
+  const Index n = p.reading.size(), extra = n * 3 / 7;  // 30 % of the result
+  Matrix3Xf points(3, n + extra);
+  points.leftCols(n) = p.reading.points;
+  Rng rng(15);
+  for (Index i = n; i < n + extra; ++i)
+    points.col(i) = Eigen::Vector3f(float(rng.uniform(-6, 6)), float(rng.uniform(-5, 5)), float(rng.uniform(-1, 4)));
+  p.reading = PointCloud{points, {}, {}};
+  const tune::Consensus c = tune::consensus_transform(p.reference, p.reading, start_off_truth(), {});
+  expect_near_truth(c, 0.01, 0.1);
+  EXPECT_GE(c.share(), 0.3) << c.agreeing << " of " << c.total;
+}
+
+TEST(TuneConsensus, UnrelatedCloudsHaveNoConsensus) {
+  // A cloud of uniform random points has no structure to register onto: the finals scatter.
+  const PointCloud reference = test::make_room(2000, 11);
+  Matrix3Xf points(3, 2000);
+  Rng rng(16);
+  for (Index i = 0; i < points.cols(); ++i)
+    points.col(i) = Eigen::Vector3f(float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), float(rng.uniform(0, 3)));
+  tune::ConsensusOptions o;
+  o.starts = 8;
+  try {
+    const tune::Consensus c = tune::consensus_transform(reference, PointCloud{points, {}, {}}, Eigen::Isometry3d::Identity(), o);
+    EXPECT_LE(c.share(), 0.1) << c.agreeing << " of " << c.total;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no consensus"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TuneConsensus, UnknownFilterIsAConfigError) {
+  const RoomPair p = room_pair(500);
+  tune::ConsensusOptions o;
+  o.filters = {{"Cauchy MADD", 0.8}};
+  EXPECT_THROW(tune::consensus_transform(p.reference, p.reading, Eigen::Isometry3d::Identity(), o), ConfigError);
+}
+
+}  // namespace
+}  // namespace robicp
