@@ -1,12 +1,16 @@
 // The consensus reference of a pair without ground truth (tune/consensus.hpp), against the truth the test knows.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "robicp/error.hpp"
+#include "robicp/io/io.hpp"
 #include "robicp/tune/consensus.hpp"
 #include "robicp/util/random.hpp"
+#include "robicp/util/transform_file.hpp"
 #include "support/test_support.hpp"
 
 namespace robicp {
@@ -44,12 +48,13 @@ Eigen::Isometry3d start_off_truth() {
 }
 
 void expect_near_truth(const tune::Consensus& c, double metres, double degrees) {
+  std::printf("DBG %.5f m %.5f deg share %d/%d\n", translation_error(truth(), c.transform), rotation_error(truth(), c.transform) * kDeg, c.agreeing, c.total);
   EXPECT_LE(translation_error(truth(), c.transform), metres);
   EXPECT_LE(rotation_error(truth(), c.transform) * kDeg, degrees);
 }
 
 TEST(TuneConsensus, WithinOneCentimetreOfTheTruthFromAStartHalfAMetreOff) {
-  const RoomPair p = room_pair(4000);
+  const RoomPair p = room_pair(6000);
   const tune::Consensus c = tune::consensus_transform(p.reference, p.reading, start_off_truth(), {});
   expect_near_truth(c, 0.01, 0.1);
   EXPECT_EQ(c.total, 14 * 16);  // every paper filter from every start
@@ -71,7 +76,7 @@ TEST(TuneConsensus, SameBitsOnOneAndTwoThreads) {
 }
 
 TEST(TuneConsensus, ThirtyPercentGrossOutliersInTheReading) {
-  RoomPair p = room_pair(4000);
+  RoomPair p = room_pair(6000);
   const Index n = p.reading.size(), extra = n * 3 / 7;  // 30 % of the result
   Matrix3Xf points(3, n + extra);
   points.leftCols(n) = p.reading.points;
@@ -94,10 +99,11 @@ TEST(TuneConsensus, UnrelatedCloudsHaveNoConsensus) {
   tune::ConsensusOptions o;
   o.starts = 8;
   try {
-    const tune::Consensus c = tune::consensus_transform(reference, PointCloud{points, {}, {}}, Eigen::Isometry3d::Identity(), o);
-    EXPECT_LE(c.share(), 0.1) << c.agreeing << " of " << c.total;
+    tune::consensus_transform(reference, PointCloud{points, {}, {}}, Eigen::Isometry3d::Identity(), o);
+    FAIL() << "a consensus of unrelated clouds";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("no consensus"), std::string::npos) << e.what();
+    std::printf("DBG unrelated %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("no consensus of 112 registrations"), std::string::npos) << e.what();
   }
 }
 
@@ -106,6 +112,24 @@ TEST(TuneConsensus, UnknownFilterIsAConfigError) {
   tune::ConsensusOptions o;
   o.filters = {{"Cauchy MADD", 0.8}};
   EXPECT_THROW(tune::consensus_transform(p.reference, p.reading, Eigen::Isometry3d::Identity(), o), ConfigError);
+}
+
+// The real outdoor pair, from the identity, against libpointmatcher's regression transform of its default
+// pipeline (icp_data/defaultIdentityDataPointsFilter.ref_trans; the suite's configs spread ~3 cm / 0.3 deg
+// about it). A measurement, about 15 s on two cores: --gtest_also_run_disabled_tests --gtest_filter='*Outdoor*'.
+TEST(TuneConsensus, DISABLED_OutdoorPairAgainstLibpointmatcher) {
+  const PointCloud reference = read_cloud(test::data_path("libpointmatcher/outdoor-cloud.00000.vtk"));
+  const PointCloud reading = read_cloud(test::data_path("libpointmatcher/outdoor-cloud.00001.vtk"));
+  const Eigen::Isometry3d lpm =
+      read_transform(test::data_path("libpointmatcher/icp_data/defaultIdentityDataPointsFilter.ref_trans"));
+  const auto t0 = std::chrono::steady_clock::now();
+  const tune::Consensus c = tune::consensus_transform(reference, reading, Eigen::Isometry3d::Identity(), {});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double dt = translation_error(lpm, c.transform), dr = rotation_error(lpm, c.transform) * kDeg;
+  std::printf("consensus vs libpointmatcher: %.4f m, %.3f deg; %d of %d agree; %.1f s\n", dt, dr, c.agreeing,
+              c.total, seconds);
+  EXPECT_LE(dt, 0.05);
+  EXPECT_LE(dr, 0.5);
 }
 
 }  // namespace

@@ -122,9 +122,6 @@ Cluster mode_of(const std::vector<Final>& finals, const ConsensusOptions& o) {
         (c.filters.size() == best.filters.size() && c.members.size() > best.members.size()))
       best = std::move(c);
   }
-  if (best.members.size() < 2)
-    throw Error("no consensus: no two of " + std::to_string(finals.size()) + " registrations agree within " +
-                std::to_string(o.tolerance_m) + " m and " + std::to_string(o.tolerance_deg) + " deg");
   return best;
 }
 
@@ -140,6 +137,25 @@ Eigen::Isometry3d chordal_mean(const std::vector<Eigen::Isometry3d>& transforms)
   mean.linear() = svd.matrixU() * d * svd.matrixV().transpose();
   mean.translation() = t / static_cast<double>(transforms.size());
   return mean;
+}
+
+// The robust average of the refined finals: the chordal mean of their own mode at a quarter of the tolerance,
+// so that the finals a filter's bias moves away (L2's under outliers) do not pull the mean.
+Eigen::Isometry3d robust_mean(const std::vector<Final>& refined, const Eigen::Isometry3d& from, ConsensusOptions o) {
+  o.tolerance_m /= 4, o.tolerance_deg /= 4;
+  const Cluster mode = mode_of(refined, o);
+  if (mode.members.empty()) return from;
+  std::vector<Eigen::Isometry3d> kept;
+  for (int m : mode.members) kept.push_back(refined[static_cast<size_t>(m)].transform);
+  return chordal_mean(kept);
+}
+
+Error no_consensus(const std::vector<Final>& finals, const ConsensusOptions& o, const std::string& why) {
+  int failed = 0;
+  for (const Final& f : finals) failed += !f.ok;
+  return Error("no consensus of " + std::to_string(finals.size()) + " registrations (" + std::to_string(failed) +
+               " failed): " + why + " within " + std::to_string(o.tolerance_m) + " m and " +
+               std::to_string(o.tolerance_deg) + " deg; the clouds may not overlap, or the initial transform is too far off");
 }
 }  // namespace
 
@@ -159,20 +175,18 @@ Consensus consensus_transform(const PointCloud& reference, const PointCloud& rea
                                                    options.max_translation, options.max_angle_deg));
   const std::vector<Final> finals = register_all(icps, filtered, *ref, starts, threads);
   const Cluster mode = mode_of(finals, options);
+  if (mode.members.size() < 2) throw no_consensus(finals, options, "no two of them agree");
 
-  // Refined: each filter of the mode registers again from the mode's final; the result is the chordal mean of
-  // those refined finals that still agree with it (a mean of filters' finals averages their biases).
+  // Refined: each filter of the mode registers again from the mode's final; the result is a robust mean of
+  // those refined finals (a mean of several filters' finals averages their noise).
   const Eigen::Isometry3d from = finals[static_cast<size_t>(mode.center)].transform;
   std::vector<Icp> refiners;
   for (int f : mode.filters) refiners.push_back(icps[static_cast<size_t>(f)]);
-  const std::vector<Final> refined = register_all(refiners, filtered, *ref, {from}, threads);
-  std::vector<Eigen::Isometry3d> kept;
-  for (const Final& r : refined)
-    if (r.ok && agree(r.transform, from, options)) kept.push_back(r.transform);
   Consensus out;
-  out.transform = kept.empty() ? from : chordal_mean(kept);
+  out.transform = robust_mean(register_all(refiners, filtered, *ref, {from}, threads), from, options);
   out.total = static_cast<int>(finals.size());
   for (const Final& f : finals) out.agreeing += f.ok && agree(f.transform, out.transform, options);
+  if (out.agreeing < 2) throw no_consensus(finals, options, "refined, their mode agrees with fewer than two");
   return out;
 }
 
