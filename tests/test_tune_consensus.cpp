@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 #include "robicp/error.hpp"
@@ -48,7 +49,6 @@ Eigen::Isometry3d start_off_truth() {
 }
 
 void expect_near_truth(const tune::Consensus& c, double metres, double degrees) {
-  std::printf("DBG %.5f m %.5f deg share %d/%d\n", translation_error(truth(), c.transform), rotation_error(truth(), c.transform) * kDeg, c.agreeing, c.total);
   EXPECT_LE(translation_error(truth(), c.transform), metres);
   EXPECT_LE(rotation_error(truth(), c.transform) * kDeg, degrees);
 }
@@ -58,7 +58,7 @@ TEST(TuneConsensus, WithinOneCentimetreOfTheTruthFromAStartHalfAMetreOff) {
   const tune::Consensus c = tune::consensus_transform(p.reference, p.reading, start_off_truth(), {});
   expect_near_truth(c, 0.01, 0.1);
   EXPECT_EQ(c.total, 14 * 16);  // every paper filter from every start
-  EXPECT_GE(c.share(), 0.6) << c.agreeing << " of " << c.total;  // an easy pair: most runs agree
+  EXPECT_GE(c.share(), 0.9) << c.agreeing << " of " << c.total;  // an easy pair: most runs agree
 }
 
 TEST(TuneConsensus, SameBitsOnOneAndTwoThreads) {
@@ -102,7 +102,6 @@ TEST(TuneConsensus, UnrelatedCloudsHaveNoConsensus) {
     tune::consensus_transform(reference, PointCloud{points, {}, {}}, Eigen::Isometry3d::Identity(), o);
     FAIL() << "a consensus of unrelated clouds";
   } catch (const Error& e) {
-    std::printf("DBG unrelated %s\n", e.what());
     EXPECT_NE(std::string(e.what()).find("no consensus of 112 registrations"), std::string::npos) << e.what();
   }
 }
@@ -128,6 +127,7 @@ TEST(TuneConsensus, DISABLED_OutdoorPairAgainstLibpointmatcher) {
   const double dt = translation_error(lpm, c.transform), dr = rotation_error(lpm, c.transform) * kDeg;
   std::printf("consensus vs libpointmatcher: %.4f m, %.3f deg; %d of %d agree; %.1f s\n", dt, dr, c.agreeing,
               c.total, seconds);
+  std::printf("%s\n", (std::ostringstream() << c.transform.matrix()).str().c_str());
   EXPECT_LE(dt, 0.05);
   EXPECT_LE(dr, 0.5);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <set>
@@ -153,9 +154,11 @@ Eigen::Isometry3d robust_mean(const std::vector<Final>& refined, const Eigen::Is
 Error no_consensus(const std::vector<Final>& finals, const ConsensusOptions& o, const std::string& why) {
   int failed = 0;
   for (const Final& f : finals) failed += !f.ok;
+  char tolerance[64];
+  std::snprintf(tolerance, sizeof tolerance, "%g m and %g deg", o.tolerance_m, o.tolerance_deg);
   return Error("no consensus of " + std::to_string(finals.size()) + " registrations (" + std::to_string(failed) +
-               " failed): " + why + " within " + std::to_string(o.tolerance_m) + " m and " +
-               std::to_string(o.tolerance_deg) + " deg; the clouds may not overlap, or the initial transform is too far off");
+               " failed): " + why + " within " + tolerance +
+               "; the clouds may not overlap, or the initial transform is too far off");
 }
 }  // namespace
 
@@ -186,7 +189,7 @@ Consensus consensus_transform(const PointCloud& reference, const PointCloud& rea
   out.transform = robust_mean(register_all(refiners, filtered, *ref, {from}, threads), from, options);
   out.total = static_cast<int>(finals.size());
   for (const Final& f : finals) out.agreeing += f.ok && agree(f.transform, out.transform, options);
-  if (out.agreeing < 2) throw no_consensus(finals, options, "refined, their mode agrees with fewer than two");
+  if (out.agreeing < 2) throw no_consensus(finals, options, "their mode, refined, is within tolerance of fewer than two");
   return out;
 }
 
