@@ -40,13 +40,15 @@ RoomPair room_pair(int n) {
   return p;
 }
 
-// A start 0.5 m and 10 degrees off the truth.
-Eigen::Isometry3d start_off_truth() {
+// 0.5 m and 10 degrees.
+Eigen::Isometry3d offset() {
   Eigen::Isometry3d off = Eigen::Isometry3d::Identity();
   off.linear() = Eigen::AngleAxisd(10 / kDeg, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   off.translation() = Eigen::Vector3d(0.3, 0.4, 0).normalized() * 0.5;
-  return truth() * off;
+  return off;
 }
+// A start 0.5 m and 10 degrees off the truth.
+Eigen::Isometry3d start_off_truth() { return truth() * offset(); }
 
 void expect_near_truth(const tune::Consensus& c, double metres, double degrees) {
   EXPECT_LE(translation_error(truth(), c.transform), metres);
@@ -84,7 +86,9 @@ TEST(TuneConsensus, ThirtyPercentGrossOutliersInTheReading) {
   for (Index i = n; i < n + extra; ++i)
     points.col(i) = Eigen::Vector3f(float(rng.uniform(-6, 6)), float(rng.uniform(-5, 5)), float(rng.uniform(-1, 4)));
   p.reading = PointCloud{points, {}, {}};
-  const tune::Consensus c = tune::consensus_transform(p.reference, p.reading, start_off_truth(), {});
+  tune::ConsensusOptions o;
+  o.starts = 8;
+  const tune::Consensus c = tune::consensus_transform(p.reference, p.reading, start_off_truth(), o);
   expect_near_truth(c, 0.01, 0.1);
   EXPECT_GE(c.share(), 0.3) << c.agreeing << " of " << c.total;
 }
@@ -113,23 +117,25 @@ TEST(TuneConsensus, UnknownFilterIsAConfigError) {
   EXPECT_THROW(tune::consensus_transform(p.reference, p.reading, Eigen::Isometry3d::Identity(), o), ConfigError);
 }
 
-// The real outdoor pair, from the identity, against libpointmatcher's regression transform of its default
-// pipeline (icp_data/defaultIdentityDataPointsFilter.ref_trans; the suite's configs spread ~3 cm / 0.3 deg
-// about it). A measurement, about 15 s on two cores: --gtest_also_run_disabled_tests --gtest_filter='*Outdoor*'.
+// The real outdoor pair against libpointmatcher's regression transform of its default pipeline
+// (icp_data/defaultIdentityDataPointsFilter.ref_trans; the suite's configs spread ~3 cm / 0.3 deg about it), from
+// the identity and from a start 0.5 m / 10 deg off that transform. A measurement, about 25 s a start on two
+// cores: --gtest_also_run_disabled_tests --gtest_filter='*Outdoor*'.
 TEST(TuneConsensus, DISABLED_OutdoorPairAgainstLibpointmatcher) {
   const PointCloud reference = read_cloud(test::data_path("libpointmatcher/outdoor-cloud.00000.vtk"));
   const PointCloud reading = read_cloud(test::data_path("libpointmatcher/outdoor-cloud.00001.vtk"));
   const Eigen::Isometry3d lpm =
       read_transform(test::data_path("libpointmatcher/icp_data/defaultIdentityDataPointsFilter.ref_trans"));
-  const auto t0 = std::chrono::steady_clock::now();
-  const tune::Consensus c = tune::consensus_transform(reference, reading, Eigen::Isometry3d::Identity(), {});
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double dt = translation_error(lpm, c.transform), dr = rotation_error(lpm, c.transform) * kDeg;
-  std::printf("consensus vs libpointmatcher: %.4f m, %.3f deg; %d of %d agree; %.1f s\n", dt, dr, c.agreeing,
-              c.total, seconds);
-  std::printf("%s\n", (std::ostringstream() << c.transform.matrix()).str().c_str());
-  EXPECT_LE(dt, 0.05);
-  EXPECT_LE(dr, 0.5);
+  for (const Eigen::Isometry3d& initial : {Eigen::Isometry3d::Identity(), lpm * offset()}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const tune::Consensus c = tune::consensus_transform(reference, reading, initial, {});
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double dt = translation_error(lpm, c.transform), dr = rotation_error(lpm, c.transform) * kDeg;
+    std::printf("consensus vs libpointmatcher: %.4f m, %.3f deg; %d of %d agree; %.1f s\n%s\n", dt, dr, c.agreeing,
+                c.total, seconds, (std::ostringstream() << c.transform.matrix()).str().c_str());
+    EXPECT_LE(dt, 0.05);
+    EXPECT_LE(dr, 0.5);
+  }
 }
 
 }  // namespace
