@@ -30,9 +30,11 @@ struct Consensus {
 // Registers `reading` onto `reference` with every filter from every start (initial * a random perturbation
 // of the options' spread, seeded), takes the mode of the finals (the one with the most finals within
 // tolerance, of the most filters), registers again from it with the filters that landed there and returns
-// the chordal mean of those refined finals. `agreeing` counts the first registrations within tolerance of
+// the chordal mean of those refined finals that agree within a quarter of the tolerance (their own mode, so
+// that a filter biased by outliers, e.g. L2, does not pull it). `agreeing` counts the first registrations within tolerance of
 // the result, `total` all of them (failed ones included). The same bits for every thread count.
-// Throws robicp::Error when no two registrations agree (no consensus: a share would be meaningless), and
+// Throws robicp::Error when there is no consensus (a share would be meaningless): no two registrations agree,
+// or the refined transform is within tolerance of fewer than two; so a result has agreeing >= 2. Throws
 // ConfigError for an unknown filter or config.
 Consensus consensus_transform(const PointCloud& reference, const PointCloud& reading,
                               const Eigen::Isometry3d& initial, const ConsensusOptions& options);
