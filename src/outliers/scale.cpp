@@ -8,6 +8,7 @@
 #endif
 
 #include "select.hpp"
+#include "util/parallel.hpp"
 
 namespace robicp {
 
@@ -38,27 +39,36 @@ double median_abs_deviation(const Eigen::ArrayXf& x, std::vector<float>& scratch
   return median_of(x, scratch, [m](double v) { return std::abs(v - m); });
 }
 
-double mad_scale(const Eigen::ArrayXf& d, std::vector<float>& scratch) {
-  if (d.size() == 0) return 0;
-  const double m = median(d, scratch), m2 = m * m;
-  const size_t n = static_cast<size_t>(d.size());
-  scratch.resize(n);
-  size_t i = 0;
+namespace {
+// out[i] = sqrt |d_i^2 - m2| for i in [begin, end).
+void deviations(const float* d, double m2, std::size_t begin, std::size_t end, float* out) {
+  std::size_t i = begin;
 #if defined(__SSE2__)
   // Two at a time: the same IEEE operations as the scalar loop (sqrt is exactly rounded), which calls
   // libm's sqrt for errno's sake and was a quarter of the MAD's time.
   const __m128d m2v = _mm_set1_pd(m2), sign = _mm_set1_pd(-0.0);
-  for (; i + 2 <= n; i += 2) {
-    const __m128d x = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(d.data() + i))));
+  for (; i + 2 <= end; i += 2) {
+    const __m128d x = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(d + i))));
     const __m128d r = _mm_sqrt_pd(_mm_andnot_pd(sign, _mm_sub_pd(_mm_mul_pd(x, x), m2v)));
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(scratch.data() + i), _mm_castps_si128(_mm_cvtpd_ps(r)));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + i), _mm_castps_si128(_mm_cvtpd_ps(r)));
   }
 #endif
-  for (; i < n; ++i) {
-    const double x = d[static_cast<Eigen::Index>(i)];
-    scratch[i] = static_cast<float>(std::sqrt(std::abs(x * x - m2)));
+  for (; i < end; ++i) {
+    const double x = d[i];
+    out[i] = static_cast<float>(std::sqrt(std::abs(x * x - m2)));
   }
-  return select_median(scratch.data(), n, scratch);
+}
+}  // namespace
+
+double mad_scale(const Eigen::ArrayXf& d, std::vector<float>& scratch) {
+  if (d.size() == 0) return 0;
+  const double m = median(d, scratch), m2 = m * m;
+  scratch.resize(static_cast<size_t>(d.size()));
+  float* out = scratch.data();
+  parallel_ranges(d.size(), 8192, [&](Index begin, Index end) {  // each element alone: any thread order
+    deviations(d.data(), m2, static_cast<size_t>(begin), static_cast<size_t>(end), out);
+  });
+  return select_median(out, scratch.size(), scratch);
 }
 
 double std_scale(const Eigen::ArrayXf& d) {

@@ -8,8 +8,9 @@
 
 namespace robicp {
 
-// Threads the parallel loops started by this thread may use; 1 unless a ThreadBudget says otherwise. The
-// threads of a parallel loop have a budget of 1 (no nested parallelism).
+// Threads the parallel loops started by this thread may use; 1 unless a ThreadBudget says otherwise. A chunk
+// runs with its loop's budget, whichever thread runs it: a loop inside a chunk (the filter chains of the two
+// clouds, run at once) takes the threads the other chunks leave idle.
 int thread_budget();
 
 // Sets this thread's budget for its lifetime (0: every core), then restores the previous one.
