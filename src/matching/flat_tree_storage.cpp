@@ -68,7 +68,9 @@ FlatTreeStorage::FlatTreeStorage(const Matrix3Xf& pts, int leaf_size) {
   const size_t n = static_cast<size_t>(pts.cols());
   if (n > 0) {
     CloudAdaptor adaptor{pts};
-    NanoTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(static_cast<size_t>(leaf_size)));
+    // Built once, here: without the flag the constructor builds it too.
+    NanoTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(
+                                  static_cast<size_t>(leaf_size), nanoflann::KDTreeSingleIndexAdaptorFlags::SkipInitialBuildIndex));
     tree.buildIndex();
     copy_nanoflann_tree(tree, original, nodes);
   }

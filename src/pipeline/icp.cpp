@@ -220,7 +220,7 @@ std::shared_ptr<const PreparedStart> Icp::prepare_start(const PointCloud& readin
 }
 
 std::shared_ptr<PreparedStart> Icp::make_start(const PointCloud& reading, const Reference& ref,
-                                               const Eigen::Isometry3d& initial) const {
+                                               const Eigen::Isometry3d& initial, std::vector<Index> order) const {
   const auto t0 = Clock::now();
   const MatcherOptions& matcher = pipeline_.matcher;
   const int k = matcher.knn;
@@ -228,7 +228,7 @@ std::shared_ptr<PreparedStart> Icp::make_start(const PointCloud& reading, const 
   require_memory((64 + 48 * static_cast<std::uint64_t>(k)) * static_cast<std::uint64_t>(reading.size()),
                  "registering a reading of " + std::to_string(reading.size()) + " points", kSubsampleAdvice);
   // Points in spatial order: the kNN searches consecutive ones together (TrackedKnn).
-  std::vector<Index> order = spatial_order(reading.points);
+  if (order.empty()) order = spatial_order(reading.points);
   Eigen::ArrayXf max_dist2;
   float max_dist = matcher.max_dist;
   if (matcher.kind == MatcherKind::KDTreeVarDist) {
@@ -258,6 +258,12 @@ std::shared_ptr<PreparedStart> Icp::make_start(const PointCloud& reading, const 
 // The ICP loop (paper Fig. 1): match, weigh, minimize Eq. 3, check, until a checker stops it.
 Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::Isometry3d& initial,
                   const PreparedStart* start, const IterationObserver* observer) const {
+  return align_in_order(reading, ref, initial, start, observer, {});
+}
+
+Result Icp::align_in_order(const PointCloud& reading, const Reference& ref, const Eigen::Isometry3d& initial,
+                           const PreparedStart* start, const IterationObserver* observer,
+                           std::vector<Index> order) const {
   const ThreadBudget budget(threads_);
   const auto t_start = Clock::now();
   Result r;
@@ -277,7 +283,7 @@ Result Icp::align(const PointCloud& reading, const Reference& ref, const Eigen::
     require_match_needs(pipeline_, reading, true);
     require_match_needs(pipeline_, ref.cloud, false);
   }
-  const std::shared_ptr<PreparedStart> own = start ? nullptr : make_start(reading, ref, initial);
+  const std::shared_ptr<PreparedStart> own = start ? nullptr : make_start(reading, ref, initial, std::move(order));
   if (own) {
     r.times.matching += own->seconds;
     r.knn_searches += own->knn.searched();
@@ -339,13 +345,18 @@ Result Icp::operator()(const PointCloud& reading, const PointCloud& reference, c
   const auto t0 = Clock::now();
   std::shared_ptr<const Reference> ref;
   PointCloud filtered;
+  std::vector<Index> order;  // the loop's order of the reading, found while the reference's tree is built
   double reading_seconds = 0;
   // Stage 1 of the two clouds at once where there are two threads: independent, each with its own seed.
   parallel_chunks(2, [&](Index c) {
-    if (c == 0) ref = prepare_reference(reference, reference_seed(seed));
-    else filtered = filter_reading(reading, reading_seed(seed), &reading_seconds);
+    if (c == 0) {
+      ref = prepare_reference(reference, reference_seed(seed));
+      return;
+    }
+    filtered = filter_reading(reading, reading_seed(seed), &reading_seconds);
+    if (pipeline_.matcher.kind != MatcherKind::Null) order = spatial_order(filtered.points);
   });
-  Result r = align(filtered, *ref, initial, nullptr, observer);
+  Result r = align_in_order(filtered, *ref, initial, nullptr, observer, std::move(order));
   r.times.filter_reading = reading_seconds;
   r.times.filter_reference = ref->filter_seconds;
   r.times.kdtree = ref->kdtree_seconds;

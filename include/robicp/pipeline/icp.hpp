@@ -122,8 +122,12 @@ class Icp {
  private:
   // Throws robicp::Error if the minimizer or an outlier filter needs normals that `reference` does not have.
   void require_reference_normals(const PointCloud& reference) const;
+  // `order`, if not empty, is spatial_order of the reading's points (computed beside the reference's tree).
   std::shared_ptr<PreparedStart> make_start(const PointCloud& filtered_reading, const Reference& reference,
-                                            const Eigen::Isometry3d& initial) const;
+                                            const Eigen::Isometry3d& initial, std::vector<Index> order = {}) const;
+  Result align_in_order(const PointCloud& filtered_reading, const Reference& reference,
+                        const Eigen::Isometry3d& initial, const PreparedStart* start,
+                        const IterationObserver* observer, std::vector<Index> order) const;
   Pipeline pipeline_;
   int threads_ = 1;
   bool needs_point_to_plane_ = false;
