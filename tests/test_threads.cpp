@@ -1,16 +1,21 @@
 // One registration on several threads: the same bits whatever the thread count (util/parallel.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cmath>
+#include <random>
 #include <string>
 #include <stdexcept>
 #include <vector>
 
+#include "../src/outliers/select.hpp"
+
 #include "robicp/filters/surface_normal.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/matching/kdtree.hpp"
+#include "robicp/outliers/scale.hpp"
 #include "robicp/pipeline/config.hpp"
 #include "robicp/pipeline/presets.hpp"
 #include "support/test_support.hpp"
@@ -42,6 +47,67 @@ TEST(ParallelChunks, BudgetIsRestoredAndExceptionsReachTheCaller) {
   EXPECT_EQ(thread_budget(), 1);
   const ThreadBudget all(0);
   EXPECT_EQ(thread_budget(), hardware_threads());
+}
+
+// Loops inside a loop's chunks (the two filter chains at once): every inner chunk once, with the outer budget,
+// and an inner exception reaches the outermost caller.
+TEST(ParallelChunks, NestedLoopsRunEveryChunkOnceWithTheOuterBudget) {
+  const ThreadBudget budget(2);
+  std::vector<std::atomic<int>> runs(2 * 300);
+  std::atomic<int> inner_budget_min{100};
+  parallel_chunks(2, [&](Index outer) {
+    parallel_chunks(300, [&](Index c) {
+      ++runs[static_cast<size_t>(outer * 300 + c)];
+      inner_budget_min = std::min(inner_budget_min.load(), thread_budget());
+    });
+  });
+  for (const auto& r : runs) EXPECT_EQ(r.load(), 1);
+  EXPECT_EQ(inner_budget_min.load(), 2);
+  EXPECT_THROW(parallel_chunks(2, [](Index outer) {
+                 parallel_chunks(50, [outer](Index c) {
+                   if (outer == 1 && c == 33) throw std::runtime_error("inner chunk");
+                 });
+               }),
+               std::runtime_error);
+}
+
+// Errors as an ICP iteration's: many ties, a few negatives (the selection takes any float), enough of them for
+// the chunked first digit.
+std::vector<float> crowded_errors(size_t n) {
+  std::mt19937 gen(5);
+  std::exponential_distribution<float> spread(20.f);
+  std::vector<float> v(n);
+  for (size_t i = 0; i < n; ++i) v[i] = i % 7 == 0 ? 0.25f : i % 101 == 0 ? -spread(gen) : spread(gen);
+  return v;
+}
+
+// The radix selection with its first digit in chunks: the k-th value of a sort, on 1 and 3 threads.
+TEST(ParallelSelect, KthSmallestIsTheSortedKthOnAnyThreadCount) {
+  const std::vector<float> v = crowded_errors(100003);
+  std::vector<float> sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<float> work;
+  for (size_t k : {size_t{0}, size_t{1}, size_t{777}, v.size() / 2, v.size() - 2, v.size() - 1}) {
+    const float one = select_detail::kth_smallest(v.data(), v.size(), k, work);
+    float three;
+    {
+      const ThreadBudget budget(3);
+      three = select_detail::kth_smallest(v.data(), v.size(), k, work);
+    }
+    EXPECT_EQ(one, sorted[k]) << k;
+    EXPECT_EQ(three, sorted[k]) << k;
+  }
+}
+
+// The MAD scale (its deviations in chunks, its medians chunked): the same bits on 1 and 3 threads.
+TEST(ParallelSelect, MadScaleIsTheSameBitsOnAnyThreadCount) {
+  const std::vector<float> v = crowded_errors(65537);
+  const Eigen::ArrayXf d = Eigen::Map<const Eigen::ArrayXf>(v.data(), static_cast<Index>(v.size())).abs();
+  std::vector<float> scratch;
+  const double one = mad_scale(d, scratch);
+  const ThreadBudget budget(3);
+  EXPECT_EQ(mad_scale(d, scratch), one);
+  EXPECT_GT(one, 0);
 }
 
 // The all-kNN of a cloud (SurfaceNormal's) in chunks: the same ids and distances on 1 and 3 threads.
