@@ -71,7 +71,7 @@ void weigh(const Eigen::ArrayXf& errors, double s, double k, double approximatio
   // inf: off (an error of +inf keeps its weight)
   const double cut = std::isfinite(approximation) ? approximation : std::numeric_limits<double>::quiet_NaN();
   const double inv_s = 1.0 / s;  // s in [kMinScale, DBL_MAX]: finite and > 0
-  parallel_ranges(n, 8192, [&](Eigen::Index begin, Eigen::Index end) {  // each weight alone: any thread order
+  parallel_ranges(n, kElementChunk, [&](Eigen::Index begin, Eigen::Index end) {  // each weight alone: any thread order
     for (Eigen::Index i = begin; i < end; ++i) {
       const double e = static_cast<double>(d[i]) * inv_s;
       double v = weight_of<F>(e, k);

@@ -65,7 +65,7 @@ double mad_scale(const Eigen::ArrayXf& d, std::vector<float>& scratch) {
   const double m = median(d, scratch), m2 = m * m;
   scratch.resize(static_cast<size_t>(d.size()));
   float* out = scratch.data();
-  parallel_ranges(d.size(), 8192, [&](Index begin, Index end) {  // each element alone: any thread order
+  parallel_ranges(d.size(), kElementChunk, [&](Index begin, Index end) {  // each element alone: any thread order
     deviations(d.data(), m2, static_cast<size_t>(begin), static_cast<size_t>(end), out);
   });
   return select_median(out, scratch.size(), scratch);

@@ -5,6 +5,7 @@
 
 #include "matching/tracked_knn.hpp"
 #include "robicp/pipeline/icp.hpp"
+#include "util/parallel.hpp"
 
 namespace robicp {
 
@@ -21,12 +22,17 @@ struct PreparedStart {
   PreparedStart(const KdTree& tree, int k, float max_dist) : knn(tree, k, max_dist) {}
 };
 
-// `local` moved by p -> T (scale p) in float (the same rounding for prepare_start and the loop).
+// `local` moved by p -> T (scale p) in float (the same rounding for prepare_start and the loop), in chunks on
+// the caller's threads: each point alone.
 inline void move_points(const Eigen::Isometry3d& T, const Matrix3Xf& local, Matrix3Xf& moved, double scale = 1) {
   const Eigen::Matrix3f R = (scale * T.linear()).cast<float>();  // scale 1: exactly T's rotation
   const Eigen::Vector3f t = T.translation().cast<float>();
-  moved.noalias() = R * local;
-  moved.colwise() += t;
+  moved.resize(3, local.cols());
+  parallel_ranges(local.cols(), 4 * kElementChunk, [&](Index begin, Index end) {
+    auto out = moved.middleCols(begin, end - begin);
+    out.noalias() = R * local.middleCols(begin, end - begin);
+    out.colwise() += t;
+  });
 }
 
 }  // namespace robicp

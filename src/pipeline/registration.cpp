@@ -27,12 +27,28 @@ struct WeightSummary {
   Index kept = 0;
   bool any_positive = false, finite = true;
 };
-WeightSummary summarize(const Eigen::ArrayXf& w) {
+WeightSummary summarize(const float* w, Index begin, Index end) {
   WeightSummary s;
-  for (Index i = 0; i < w.size(); ++i) {
+  for (Index i = begin; i < end; ++i) {
     s.kept += w[i] > std::numeric_limits<float>::min();
     s.any_positive |= w[i] > 0;
     s.finite &= std::isfinite(w[i]);
+  }
+  return s;
+}
+
+// In chunks, on the loop's threads: counts and flags, the same whatever the threads.
+WeightSummary summarize(const Eigen::ArrayXf& w, std::vector<WeightSummary>& parts) {
+  constexpr Index kChunk = 8 * kElementChunk;
+  parts.resize(static_cast<size_t>(chunk_count(w.size(), kChunk)));
+  parallel_ranges(w.size(), kChunk, [&](Index begin, Index end) {
+    parts[static_cast<size_t>(begin / kChunk)] = summarize(w.data(), begin, end);
+  });
+  WeightSummary s;
+  for (const WeightSummary& p : parts) {
+    s.kept += p.kept;
+    s.any_positive |= p.any_positive;
+    s.finite &= p.finite;
   }
   return s;
 }
@@ -140,7 +156,8 @@ bool Registration::weigh(int iteration) {
   }
   // Robust filters floor rejected weights at FLT_MIN, as libpointmatcher does, so that a filter rejecting
   // everything degrades to L2 (paper, Results); the ratio counts those as rejected.
-  const WeightSummary w = summarize(weights_);
+  thread_local std::vector<WeightSummary> parts;  // kept between iterations: no allocation in the loop
+  const WeightSummary w = summarize(weights_, parts);
   r_.inlier_ratio = static_cast<double>(w.kept) / static_cast<double>(weights_.size());
   r_.times.outliers += since(t0);
   if (!w.finite) return fail(r_, "an outlier filter gave a non-finite weight");
@@ -153,7 +170,7 @@ void Registration::compute_errors() {
   const Index m = static_cast<Index>(reading_ids_.size());
   p2p_.resize(m);
   if (point_to_plane) p2plane_.resize(m);
-  parallel_ranges(m, 8192, [&](Index begin, Index end) {  // each pair alone: any thread order
+  parallel_ranges(m, kElementChunk, [&](Index begin, Index end) {  // each pair alone: any thread order
     for (Index j = begin; j < end; ++j) {
       const Eigen::Vector3f d = moved_.col(reading_ids_[j]) - ref_.cloud.points.col(reference_ids_[j]);
       p2p_[j] = d.squaredNorm();

@@ -43,6 +43,10 @@ void parallel_chunks(Index chunks, const Fn& fn) {
   run_chunks(chunks, {[](const void* f, Index c) { (*static_cast<const Fn*>(f))(c); }, &fn});
 }
 
+// Chunk size of loops whose items are each computed alone (their results do not depend on the chunks): small
+// enough that the threads finish within a few microseconds of each other.
+constexpr Index kElementChunk = 2048;
+
 // The chunk count of n items in chunks of `size`.
 inline Index chunk_count(Index n, Index size) { return (n + size - 1) / size; }
 
