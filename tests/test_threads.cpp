@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cctype>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <string>
 #include <stdexcept>
@@ -47,6 +48,26 @@ TEST(ParallelChunks, BudgetIsRestoredAndExceptionsReachTheCaller) {
   EXPECT_EQ(thread_budget(), 1);
   const ThreadBudget all(0);
   EXPECT_EQ(thread_budget(), hardware_threads());
+}
+
+// The kd-tree built with its subtrees at once (3 threads) is nanoflann's serial tree: the same neighbours, ties
+// included (their order follows the tree's slots).
+TEST(ParallelKnn, TreeBuiltOnThreadsIsTheSerialTree) {
+  PointCloud room = make_room(30000, 9);
+  for (Index i = 0; i < room.size(); i += 5) room.points.col(i) = room.points.col(i / 2);  // exact duplicates
+  const KdTree serial(room.points, 8);
+  std::unique_ptr<KdTree> threaded;
+  {
+    const ThreadBudget budget(3);
+    threaded = std::make_unique<KdTree>(room.points, 8);
+  }
+  const int k = 6;
+  std::vector<int> ids1(static_cast<size_t>(k * room.size())), ids3(ids1.size());
+  std::vector<float> d1(ids1.size()), d3(ids1.size());
+  serial.knn_all(k, ids1.data(), d1.data());
+  threaded->knn_all(k, ids3.data(), d3.data());
+  EXPECT_EQ(ids1, ids3);
+  EXPECT_EQ(d1, d3);
 }
 
 // Loops inside a loop's chunks (the two filter chains at once): every inner chunk once, with the outer budget,

@@ -2,8 +2,13 @@
 
 #include <algorithm>
 #include <cstring>
+#include <deque>
+#include <memory>
 #include <limits>
 #include <nanoflann.hpp>
+#include <vector>
+
+#include "util/parallel.hpp"
 
 namespace robicp::detail {
 
@@ -47,6 +52,80 @@ void copy_nanoflann_tree(const NanoTree& tree, std::vector<int>& original, std::
   }
 }
 
+// nanoflann's buildIndex (1.4.2) with the subtrees below its top levels built at once, each in a tree of its
+// own (a tree's node pool is not thread-safe; `helpers` keeps their nodes): the same nodes and slot order.
+using BBox = NanoTree::BoundingBox;
+
+// A node of the top levels, split as divideTree splits it; its children's boxes are kept here until the
+// subtrees below are built.
+struct TopNode {
+  NanoTree::NodePtr node;
+  BBox* box;  // this node's: its parent's left or right, or the root's
+  BBox left, right;
+};
+struct Subtree {
+  size_t left, right;
+  BBox* box;
+  NanoTree::NodePtr* slot;
+};
+
+void split_top(NanoTree& t, size_t left, size_t right, BBox& box, NanoTree::NodePtr* slot, int levels,
+               std::deque<TopNode>& tops, std::vector<Subtree>& subtrees) {
+  if (levels == 0 || right - left <= t.m_leaf_max_size) {
+    subtrees.push_back({left, right, &box, slot});
+    return;
+  }
+  TopNode& top = tops.emplace_back();
+  top.node = *slot = t.pool.allocate<NanoTree::Node>();
+  top.box = &box;
+  NanoTree::Offset idx;
+  NanoTree::Dimension cut;
+  float cut_value;
+  t.middleSplit_(t, left, right - left, idx, cut, cut_value, box);
+  top.node->node_type.sub.divfeat = cut;
+  top.left = top.right = box;
+  top.left[cut].high = cut_value;
+  top.right[cut].low = cut_value;
+  split_top(t, left, left + idx, top.left, &top.node->child1, levels - 1, tops, subtrees);
+  split_top(t, left + idx, right, top.right, &top.node->child2, levels - 1, tops, subtrees);
+}
+
+constexpr size_t kParallelBuildFrom = 8192;  // points; fewer: one thread is quicker
+
+void build(NanoTree& tree, const CloudAdaptor& adaptor, std::vector<std::unique_ptr<NanoTree>>& helpers) {
+  const size_t n = adaptor.kdtree_get_point_count();
+  if (n < kParallelBuildFrom || thread_budget() <= 1) return tree.buildIndex();
+  tree.init_vind();
+  tree.freeIndex(tree);
+  tree.m_size_at_index_build = tree.m_size;
+  tree.computeBoundingBox(tree.root_bbox);
+  std::deque<TopNode> tops;
+  std::vector<Subtree> subtrees;
+  split_top(tree, 0, n, tree.root_bbox, &tree.root_node, 2, tops, subtrees);
+  helpers.resize(subtrees.size());
+  parallel_chunks(static_cast<Index>(subtrees.size()), [&](Index i) {
+    const Subtree& sub = subtrees[static_cast<size_t>(i)];
+    auto& helper = helpers[static_cast<size_t>(i)];
+    helper = std::make_unique<NanoTree>(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(
+                                                         tree.m_leaf_max_size, nanoflann::KDTreeSingleIndexAdaptorFlags::SkipInitialBuildIndex));
+    helper->vAcc.resize(n);
+    std::copy(tree.vAcc.begin() + sub.left, tree.vAcc.begin() + sub.right, helper->vAcc.begin() + sub.left);
+    *sub.slot = helper->divideTree(*helper, sub.left, sub.right, *sub.box);
+  });
+  for (size_t i = 0; i < subtrees.size(); ++i)
+    std::copy(helpers[i]->vAcc.begin() + subtrees[i].left, helpers[i]->vAcc.begin() + subtrees[i].right,
+              tree.vAcc.begin() + subtrees[i].left);
+  for (auto top = tops.rbegin(); top != tops.rend(); ++top) {  // children first: divideTree's last steps
+    const int cut = top->node->node_type.sub.divfeat;
+    top->node->node_type.sub.divlow = top->left[cut].high;
+    top->node->node_type.sub.divhigh = top->right[cut].low;
+    for (int d = 0; d < 3; ++d) {
+      (*top->box)[d].low = std::min(top->left[d].low, top->right[d].low);
+      (*top->box)[d].high = std::max(top->left[d].high, top->right[d].high);
+    }
+  }
+}
+
 // Each leaf's points' box, in node order; its position goes, as an int's bits, in the leaf's lo (unused).
 void add_leaf_boxes(FlatTreeStorage& t) {
   for (FlatTree::Node& node : t.nodes) {
@@ -71,7 +150,8 @@ FlatTreeStorage::FlatTreeStorage(const Matrix3Xf& pts, int leaf_size) {
     // Built once, here: without the flag the constructor builds it too.
     NanoTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(
                                   static_cast<size_t>(leaf_size), nanoflann::KDTreeSingleIndexAdaptorFlags::SkipInitialBuildIndex));
-    tree.buildIndex();
+    std::vector<std::unique_ptr<NanoTree>> helpers;
+    build(tree, adaptor, helpers);
     copy_nanoflann_tree(tree, original, nodes);
   }
   for (std::vector<float>* row : {&x, &y, &z}) row->assign(n + kPadding, std::numeric_limits<float>::quiet_NaN());
