@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstring>
 #include <deque>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <nanoflann.hpp>
 #include <vector>
 
@@ -52,9 +52,12 @@ void copy_nanoflann_tree(const NanoTree& tree, std::vector<int>& original, std::
   }
 }
 
-// nanoflann's buildIndex (1.4.2) with the subtrees below its top levels built at once, each in a tree of its
-// own (a tree's node pool is not thread-safe; `helpers` keeps their nodes): the same nodes and slot order.
 using BBox = NanoTree::BoundingBox;
+
+// Built by buildIndex only (without the flag, the constructor builds the tree too).
+nanoflann::KDTreeSingleIndexAdaptorParams unbuilt(size_t leaf_size) {
+  return {leaf_size, nanoflann::KDTreeSingleIndexAdaptorFlags::SkipInitialBuildIndex};
+}
 
 // A node of the top levels, split as divideTree splits it; its children's boxes are kept here until the
 // subtrees below are built.
@@ -92,7 +95,9 @@ void split_top(NanoTree& t, size_t left, size_t right, BBox& box, NanoTree::Node
 
 constexpr size_t kParallelBuildFrom = 8192;  // points; fewer: one thread is quicker
 
-void build(NanoTree& tree, const CloudAdaptor& adaptor, std::vector<std::unique_ptr<NanoTree>>& helpers) {
+// nanoflann's buildIndex (1.4.2) with the subtrees below its top two levels built at once, each in a tree of
+// its own (a tree's node pool is not thread-safe; `side` keeps their nodes): the same nodes and slot order.
+void build(NanoTree& tree, const CloudAdaptor& adaptor, std::vector<std::unique_ptr<NanoTree>>& side) {
   const size_t n = adaptor.kdtree_get_point_count();
   if (n < kParallelBuildFrom || thread_budget() <= 1) return tree.buildIndex();
   tree.init_vind();
@@ -102,18 +107,18 @@ void build(NanoTree& tree, const CloudAdaptor& adaptor, std::vector<std::unique_
   std::deque<TopNode> tops;
   std::vector<Subtree> subtrees;
   split_top(tree, 0, n, tree.root_bbox, &tree.root_node, 2, tops, subtrees);
-  helpers.resize(subtrees.size());
+  side.resize(subtrees.size());
   parallel_chunks(static_cast<Index>(subtrees.size()), [&](Index i) {
     const Subtree& sub = subtrees[static_cast<size_t>(i)];
-    auto& helper = helpers[static_cast<size_t>(i)];
-    helper = std::make_unique<NanoTree>(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(
-                                                         tree.m_leaf_max_size, nanoflann::KDTreeSingleIndexAdaptorFlags::SkipInitialBuildIndex));
-    helper->vAcc.resize(n);
-    std::copy(tree.vAcc.begin() + sub.left, tree.vAcc.begin() + sub.right, helper->vAcc.begin() + sub.left);
-    *sub.slot = helper->divideTree(*helper, sub.left, sub.right, *sub.box);
+    auto& slot = side[static_cast<size_t>(i)];
+    slot = std::make_unique<NanoTree>(3, adaptor, unbuilt(tree.m_leaf_max_size));
+    NanoTree& own = *slot;
+    own.vAcc.resize(n);
+    std::copy(tree.vAcc.begin() + sub.left, tree.vAcc.begin() + sub.right, own.vAcc.begin() + sub.left);
+    *sub.slot = own.divideTree(own, sub.left, sub.right, *sub.box);
   });
   for (size_t i = 0; i < subtrees.size(); ++i)
-    std::copy(helpers[i]->vAcc.begin() + subtrees[i].left, helpers[i]->vAcc.begin() + subtrees[i].right,
+    std::copy(side[i]->vAcc.begin() + subtrees[i].left, side[i]->vAcc.begin() + subtrees[i].right,
               tree.vAcc.begin() + subtrees[i].left);
   for (auto top = tops.rbegin(); top != tops.rend(); ++top) {  // children first: divideTree's last steps
     const int cut = top->node->node_type.sub.divfeat;
@@ -147,11 +152,9 @@ FlatTreeStorage::FlatTreeStorage(const Matrix3Xf& pts, int leaf_size) {
   const size_t n = static_cast<size_t>(pts.cols());
   if (n > 0) {
     CloudAdaptor adaptor{pts};
-    // Built once, here: without the flag the constructor builds it too.
-    NanoTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(
-                                  static_cast<size_t>(leaf_size), nanoflann::KDTreeSingleIndexAdaptorFlags::SkipInitialBuildIndex));
-    std::vector<std::unique_ptr<NanoTree>> helpers;
-    build(tree, adaptor, helpers);
+    NanoTree tree(3, adaptor, unbuilt(static_cast<size_t>(leaf_size)));
+    std::vector<std::unique_ptr<NanoTree>> side;
+    build(tree, adaptor, side);
     copy_nanoflann_tree(tree, original, nodes);
   }
   for (std::vector<float>* row : {&x, &y, &z}) row->assign(n + kPadding, std::numeric_limits<float>::quiet_NaN());
