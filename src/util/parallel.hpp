@@ -8,8 +8,9 @@
 
 namespace robicp {
 
-// Threads the parallel loops started by this thread may use; 1 unless a ThreadBudget says otherwise. The
-// threads of a parallel loop have a budget of 1 (no nested parallelism).
+// Threads the parallel loops started by this thread may use; 1 unless a ThreadBudget says otherwise. A chunk
+// runs with its loop's budget, whichever thread runs it: a loop inside a chunk (the filter chains of the two
+// clouds, run at once) takes the threads the other chunks leave idle.
 int thread_budget();
 
 // Sets this thread's budget for its lifetime (0: every core), then restores the previous one.
@@ -41,6 +42,10 @@ template <class Fn>
 void parallel_chunks(Index chunks, const Fn& fn) {
   run_chunks(chunks, {[](const void* f, Index c) { (*static_cast<const Fn*>(f))(c); }, &fn});
 }
+
+// Chunk size of loops whose items are each computed alone (their results do not depend on the chunks): small
+// enough that the threads finish within a few microseconds of each other.
+constexpr Index kElementChunk = 2048;
 
 // The chunk count of n items in chunks of `size`.
 inline Index chunk_count(Index n, Index size) { return (n + size - 1) / size; }
