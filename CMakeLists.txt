@@ -93,6 +93,7 @@ target_link_libraries(robicp PUBLIC Eigen3::Eigen PRIVATE yaml-cpp Threads::Thre
 add_subdirectory(support)
 add_subdirectory(datasets)
 add_subdirectory(study)
+add_subdirectory(tune)
 add_subdirectory(mapping)
 add_subdirectory(view)
 if(ROBICP_BUILD_APPS)

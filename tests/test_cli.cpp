@@ -138,3 +138,17 @@ TEST(Cli, DemoUnknownEnvironmentIsAClearError) {
   EXPECT_NE(r.status, 0);
   EXPECT_TRUE(contains(r.out, "moon not in {structured,semi-structured,unstructured}")) << r.out;
 }
+
+TEST(Cli, TuneHelpAndBadSource) {
+  const CliRun help = run("tune --help");
+  EXPECT_EQ(help.status, 0);
+  for (const char* part : {"--budget", "--filter", "--config", "--out", "--threads", "--perturbation", "pair:REF,READ"})
+    EXPECT_TRUE(contains(help.out, part)) << part << "\n" << help.out;
+  const std::string out = test::temp_dir() + "/tune-bad";
+  const CliRun bad = run("tune nope:x --budget 100 --no-progress --out " + out);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_TRUE(contains(bad.out, "unknown source 'nope:x'")) << bad.out;
+  const CliRun pair = run("tune pair:only-one --budget 100 --no-progress --out " + out + "-2");
+  EXPECT_NE(pair.status, 0);
+  EXPECT_TRUE(contains(pair.out, "pair:REF,READ")) << pair.out;
+}

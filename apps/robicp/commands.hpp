@@ -7,6 +7,8 @@ void add_register_command(CLI::App& app);
 void add_list_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+// `tune`: the study on the user's own scans within a budget, ending in configs to use.
+void add_tune_command(CLI::App& app);
 // `study slurm|status|merge`, added under `study`.
 void add_cluster_commands(CLI::App& study);
 // `map`, `map-eval`, `map-plot`.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "robicp/datasets/cloud_pair.hpp"
 #include "robicp/datasets/derived_pair.hpp"
 #include "robicp/datasets/eth.hpp"
 #include "robicp/datasets/overlap.hpp"
@@ -41,13 +42,15 @@ PlanOptions preset(const std::string& name) {
 Plan::Plan(PlanOptions options) : options_(std::move(options)) {
   if (options_.sources.empty()) throw Error("the plan has no source of scans");
   if (options_.pairs < 1 || options_.perturbations < 1) throw Error("pairs and perturbations must be >= 1");
-  for (const FilterConfig& c : paper_grid(options_.grid)) {
-    bool keep = options_.filters.empty();
+  for (const FilterConfig& c : options_.configs.empty() ? paper_grid(options_.grid) : options_.configs) {
+    bool keep = options_.filters.empty() || !options_.configs.empty();
     for (const auto& f : options_.filters) keep |= f == c.filter;
     if (keep) configs_.push_back(c);
   }
   for (const auto& f : options_.filters) paper_filter(f, 1.0);  // throws, listing valid names, if unknown
+  for (const auto& c : options_.configs) paper_filter(c.filter, 1.0);
   if (configs_.empty()) throw Error("the plan has no filter configuration");
+  for (const auto& src : options_.sources) pair_count_ += src.rfind("pair:", 0) == 0 ? 1 : options_.pairs;
 }
 
 std::int64_t Plan::job_id(const JobKey& k) const {
@@ -113,6 +116,26 @@ std::vector<StudyPair> derived_pairs(const std::string& path, const PlanOptions&
   return out;
 }
 
+// The user's pair of clouds with its known transform (a pair without one has no ground truth to study).
+std::vector<StudyPair> cloud_pair(const std::string& arg) {
+  const CloudPair files = parse_cloud_pair(arg);
+  const std::optional<Eigen::Isometry3d> truth = cloud_pair_truth(files);
+  if (!truth)
+    throw Error("source 'pair:" + arg + "' has no transform (pair:REF,READ,T.txt); `robicp tune` finds one by consensus");
+  StudyPair s;
+  s.dataset = "pair:" + arg;
+  s.environment = to_string(Environment::Unknown);
+  s.reading = 1;
+  s.truth = *truth;
+  const OverlapOptions measure{0.1, 2.0, 4};
+  PointCloud world = read_cloud(files.reading);
+  world.transform(*truth);
+  s.overlap = overlap(world, read_cloud(files.reference), measure);
+  s.load_reference = [f = files.reference] { return read_cloud(f); };
+  s.load_reading = [f = files.reading] { return read_cloud(f); };
+  return {s};
+}
+
 std::shared_ptr<const Dataset> simulated(const std::string& env, const PlanOptions& o, std::uint64_t seed) {
   const Environment e = env == "structured" ? Environment::Structured
                         : env == "semi-structured" ? Environment::SemiStructured
@@ -137,8 +160,9 @@ std::vector<StudyPair> Plan::resolve_pairs() const {
     else if (kind == "eth") pairs = pairs_of(std::make_shared<EthDataset>(arg), options_, seed);
     else if (kind == "list") pairs = pairs_of(std::make_shared<ScanListDataset>(arg), options_, seed);
     else if (kind == "derived") pairs = derived_pairs(arg, options_, seed);
-    else throw Error("unknown source '" + src + "'; valid kinds: sim:ENV, eth:DIR, list:POSEFILE, derived:CLOUD");
-    if (static_cast<int>(pairs.size()) != options_.pairs)
+    else if (kind == "pair") pairs = cloud_pair(arg);
+    else throw Error("unknown source '" + src + "'; valid kinds: sim:ENV, eth:DIR, list:POSEFILE, derived:CLOUD, pair:REF,READ,T.txt");
+    if (kind != "pair" && static_cast<int>(pairs.size()) != options_.pairs)
       throw Error("source '" + src + "' gives " + std::to_string(pairs.size()) + " pairs with overlap in [" +
                   std::to_string(options_.min_overlap) + ", " + std::to_string(options_.max_overlap) + "], the plan needs " +
                   std::to_string(options_.pairs));
@@ -157,6 +181,10 @@ std::string Plan::to_text() const {
     << o.perturbations << "\nperturbation: " << o.max_translation << " m " << o.max_angle_deg << " deg\ngrid: " << o.grid.z1
     << " " << o.grid.z2 << " " << o.grid.linear << "\nfilters:";
   for (const auto& f : o.filters) s << " [" << f << "]";
+  if (!o.configs.empty()) {
+    s << "\nconfigs:";
+    for (const auto& c : o.configs) s << " [" << c.filter << " " << c.parameter << "]";
+  }
   s << "\nconfig: " << o.config << "\nsmall_scans: " << o.small_scans << "\nsim_scans: " << o.sim_scans
     << "\nseed: " << o.seed << "\njobs: " << size() << "\n";
   return s.str();

@@ -204,6 +204,11 @@ struct Sink {
     std::lock_guard<std::mutex> lock(mutex);
     pending.push_back(std::move(row));
   }
+  // Past the run's time limit: no new job starts.
+  bool out_of_time() const {
+    return opt.time_limit >= 0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >= opt.time_limit;
+  }
   void fail(std::exception_ptr e) {
     std::lock_guard<std::mutex> lock(mutex);
     failure = e;
@@ -228,7 +233,7 @@ struct Sink {
   }
   // Up to a batch of ids of [first, end) (`alone`: only if no other process claimed there).
   std::vector<std::int64_t> claim(std::int64_t first, std::int64_t end, bool alone) {
-    const std::int64_t n = batch_size();
+    const std::int64_t n = out_of_time() ? 0 : batch_size();
     std::vector<std::int64_t> ids = n > 0 ? runner.claim(first, end, n, alone) : std::vector<std::int64_t>{};
     claimed += static_cast<std::int64_t>(ids.size());
     return ids;
@@ -277,7 +282,7 @@ void run_pair(const Plan& plan, const std::vector<std::unique_ptr<Icp>>& icps, c
   sink.running = threads;
   auto worker = [&] {
     try {
-      for (std::int64_t id; !g_stop && (id = jobs.queue.pop()) != -2;) {
+      for (std::int64_t id; !g_stop && !sink.out_of_time() && (id = jobs.queue.pop()) != -2;) {
         if (id == -1) {
           std::this_thread::sleep_for(std::chrono::milliseconds(1));
           continue;
@@ -300,7 +305,7 @@ void run_pair(const Plan& plan, const std::vector<std::unique_ptr<Icp>>& icps, c
 bool next_pair(const Plan& plan, const Selection& sel, Sink& sink, PairJobs& jobs) {
   for (const bool alone : {true, false})
     for (int p : sel.pairs) {
-      if (g_stop) return false;
+      if (g_stop || sink.out_of_time()) return false;
       const std::int64_t first = plan.job_id({p, 0, 0}), end = first + plan.jobs_per_pair();
       std::vector<std::int64_t> ids = sink.claim(first, end, alone);
       if (ids.empty()) continue;
@@ -327,13 +332,16 @@ RunSummary run_study(const Plan& plan, const RunOptions& opt) {
   g_stop = false;
   const StopOnSignals signals;
   const int threads = opt.threads > 0 ? opt.threads : default_threads();
-  Progress bar("study", sum.total, sum.already);
+  Progress bar(opt.label, sum.total, sum.already);
+  if (opt.time_limit >= 0) bar.set_time_limit(opt.time_limit);
   Sink sink(db, runner, opt, bar, sum, threads);
   for (auto jobs = std::make_unique<PairJobs>(); next_pair(plan, sel, sink, *jobs); jobs = std::make_unique<PairJobs>()) {
     run_pair(plan, icps, pairs[static_cast<size_t>(jobs->pair)], *jobs, threads, sink);
     runner.release(jobs->first, jobs->end);
   }
   if (opt.progress) bar.finish();
+  sum.interrupted = g_stop && !sink.failure;
+  sum.timed_out = sink.out_of_time();
   sum.others = stored_now(plan, sel, db) - sum.already - sum.ran;
   for (const RunnerInfo& r : live_runners(db))
     if (r.id != runner.info().id) sum.still_running.push_back(r.text());

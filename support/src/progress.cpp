@@ -29,6 +29,7 @@ std::string Progress::line() const {
   std::snprintf(buf, sizeof buf, "%lld/%lld (%.1f%%) %.1f/s ETA %s", static_cast<long long>(done),
                 static_cast<long long>(total_), pct, rate,
                 rate > 0 ? duration_text((total_ - done) / rate).c_str() : "?");
+  if (time_limit_ >= 0) return buf + (" | " + duration_text(std::max(0.0, time_limit_ - elapsed)) + " left");
   return buf;
 }
 

@@ -42,6 +42,11 @@ std::string plan_yaml(const PlanFile& p) {
   out << YAML::Key << "max_angle_deg" << YAML::Value << o.max_angle_deg;
   out << YAML::Key << "grid" << YAML::Value << YAML::Flow << std::vector<int>{o.grid.z1, o.grid.z2, o.grid.linear};
   out << YAML::Key << "filters" << YAML::Value << YAML::Flow << o.filters;
+  if (!o.configs.empty()) {  // explicit configurations (robicp tune's stages): [filter, parameter] each
+    out << YAML::Key << "configs" << YAML::Value << YAML::BeginSeq;
+    for (const auto& c : o.configs) out << YAML::Flow << YAML::BeginSeq << c.filter << c.parameter << YAML::EndSeq;
+    out << YAML::EndSeq;
+  }
   out << YAML::Key << "config" << YAML::Value << o.config;
   out << YAML::Key << "small_scans" << YAML::Value << o.small_scans;
   out << YAML::Key << "sim_scans" << YAML::Value << o.sim_scans;
@@ -75,6 +80,8 @@ PlanFile parse_plan_yaml(const std::string& text, const std::string& where) {
   if (grid.size() != 3) throw FileError(where, "line " + std::to_string(root["grid"].Mark().line + 1), "grid: expected [z1, z2, linear]");
   o.grid = GridSize{grid[0], grid[1], grid[2]};
   o.filters = get<std::vector<std::string>>(root, "filters", where);
+  if (root["configs"])
+    for (const auto& c : root["configs"]) o.configs.push_back({c[0].as<std::string>(), c[1].as<double>()});
   o.config = get<std::string>(root, "config", where);
   o.small_scans = get<bool>(root, "small_scans", where);
   o.sim_scans = get<int>(root, "sim_scans", where);

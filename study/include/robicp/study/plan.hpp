@@ -14,7 +14,8 @@ namespace robicp::study {
 struct PlanOptions {
   // "sim:structured", "sim:semi-structured", "sim:unstructured" (built-in simulator), "eth:DIR" (ETH
   // Challenging Datasets sequence folder), "list:POSEFILE" (TUM/KITTI/CSV poses + clouds),
-  // "derived:CLOUD" (pairs cropped from one real scan).
+  // "derived:CLOUD" (pairs cropped from one real scan), "pair:REF,READ,T.txt" (one pair of clouds and the
+  // reading -> reference transform; it gives one pair whatever `pairs` says).
   std::vector<std::string> sources = {"sim:structured", "sim:semi-structured", "sim:unstructured"};
   int pairs = 12;             // per source, overlaps spread uniformly over [min_overlap, max_overlap]
   double min_overlap = 0.4, max_overlap = 1.0;
@@ -22,6 +23,9 @@ struct PlanOptions {
   double max_translation = 1.0, max_angle_deg = 25.0;  // the paper's perturbation
   GridSize grid;
   std::vector<std::string> filters;  // subset of the paper's 14 names; empty = all
+  // Explicit filter configurations, used instead of `grid` and `filters` when not empty (robicp tune's
+  // coarse and refined stages). Plans without them keep their text and job ids.
+  std::vector<FilterConfig> configs;
   std::string config;                // pipeline YAML file; empty = the paper's Table II
   bool small_scans = false;          // simulator: coarse scans (tests, smoke)
   int sim_scans = 35;                // simulator: poses per environment
@@ -51,7 +55,7 @@ class Plan {
   explicit Plan(PlanOptions options);
   const PlanOptions& options() const { return options_; }
   const std::vector<FilterConfig>& configs() const { return configs_; }
-  int pair_count() const { return static_cast<int>(options_.sources.size()) * options_.pairs; }
+  int pair_count() const { return pair_count_; }
   std::int64_t jobs_per_pair() const { return static_cast<std::int64_t>(configs_.size()) * options_.perturbations; }
   std::int64_t size() const { return pair_count() * jobs_per_pair(); }
 
@@ -71,6 +75,7 @@ class Plan {
  private:
   PlanOptions options_;
   std::vector<FilterConfig> configs_;
+  int pair_count_ = 0;
 };
 
 }  // namespace robicp::study

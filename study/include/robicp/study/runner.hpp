@@ -16,6 +16,8 @@ struct RunOptions {
   std::vector<int> pairs;       // restrict to these pair indices; empty = all
   int shard = -1, shards = 1;   // run shard `shard` of `shards` (its pairs; recorded in the database)
   double flush_seconds = 0.5;   // results are committed at least this often
+  double time_limit = -1;       // seconds: past it no new job starts, the ones running finish; -1 = none
+  std::string label = "study";  // of the progress bar
 };
 
 struct RunSummary {
@@ -25,6 +27,8 @@ struct RunSummary {
   std::int64_t others = 0;     // stored meanwhile by other processes sharing the database
   std::vector<std::string> still_running;  // other processes on the database at the end
   double seconds = 0;
+  bool interrupted = false;    // stopped by SIGINT/SIGTERM
+  bool timed_out = false;      // stopped by time_limit
 };
 
 // Processes running the same plan on one database share its jobs: each claims batches of jobs (runners.hpp)

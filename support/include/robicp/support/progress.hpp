@@ -13,7 +13,9 @@ class Progress {
   Progress(std::string label, std::int64_t total, std::int64_t already = 0, std::FILE* out = stderr);
   void add(std::int64_t n = 1);
   void finish();
-  // "1234/5678 (21.7%) 12.3/s ETA 5m07s"
+  // Shows the time left of a limit of `seconds` from the start (a time budget).
+  void set_time_limit(double seconds) { time_limit_ = seconds; }
+  // "1234/5678 (21.7%) 12.3/s ETA 5m07s", then " | 3m10s left" with a time limit
   std::string line() const;
 
  private:
@@ -23,6 +25,7 @@ class Progress {
   std::FILE* out_;
   bool tty_;
   std::chrono::steady_clock::time_point start_, last_draw_;
+  double time_limit_ = -1;
 };
 
 }  // namespace robicp

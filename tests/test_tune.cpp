@@ -1,0 +1,153 @@
+// robicp tune: budgets kept, resuming without repeating rows, the recommendations on a pair with gross
+// outliers, the configs loading and registering, the report naming the winner.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "robicp/io/io.hpp"
+#include "robicp/pipeline/config.hpp"
+#include "robicp/study/results_db.hpp"
+#include "robicp/tune/budget.hpp"
+#include "robicp/tune/config_writer.hpp"
+#include "robicp/tune/grid_refinement.hpp"
+#include "robicp/tune/tune.hpp"
+#include "robicp/util/transform_file.hpp"
+#include "support/test_support.hpp"
+
+using namespace robicp;
+namespace fs = std::filesystem;
+
+namespace {
+tune::TuneOptions sim_options(const std::string& out, const std::string& budget) {
+  tune::TuneOptions o;
+  o.sources = {"sim:structured"};
+  o.budget = tune::parse_budget(budget);
+  o.out = test::fresh_path(out);
+  o.small_scans = true;
+  o.sim_scans = 10;
+  o.progress = false;
+  o.threads = 2;
+  return o;
+}
+
+std::set<std::int64_t> ids(const std::string& db) {
+  const auto v = study::ResultsDb(db, study::ResultsDb::Mode::ReadOnly).done_ids();
+  return {v.begin(), v.end()};
+}
+
+// A room scanned twice, the reading moved by `truth` and given a block of gross outliers outside the room.
+struct OutlierPair {
+  std::string source;
+  PointCloud reference, reading;
+  Eigen::Isometry3d truth;
+};
+OutlierPair outlier_pair() {
+  OutlierPair p;
+  p.reference = test::make_room(3000, 1);
+  p.truth = test::random_transform(7, 0.3, 5);
+  PointCloud room = test::make_room(3000, 2);
+  room.transform(p.truth.inverse());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0, 1);
+  const Index n = room.size(), extra = 2500;
+  p.reading.points.resize(3, n + extra);
+  p.reading.points.leftCols(n) = room.points;
+  for (Index i = 0; i < extra; ++i) p.reading.points.col(n + i) = Eigen::Vector3f(6 + 3 * u(rng), 4 * u(rng), 3 * u(rng));
+  const std::string dir = test::fresh_path("tune-pair");
+  fs::create_directories(dir);
+  write_cloud(dir + "/ref.csv", p.reference);
+  write_cloud(dir + "/read.csv", p.reading);
+  write_transform(dir + "/T.txt", p.truth);
+  p.source = "pair:" + dir + "/ref.csv," + dir + "/read.csv," + dir + "/T.txt";
+  return p;
+}
+}  // namespace
+
+TEST(TuneBudget, ParsesTimesAndCounts) {
+  EXPECT_DOUBLE_EQ(tune::parse_budget("10m").seconds, 600);
+  EXPECT_DOUBLE_EQ(tune::parse_budget("90s").seconds, 90);
+  EXPECT_DOUBLE_EQ(tune::parse_budget("1h").seconds, 3600);
+  EXPECT_FALSE(tune::parse_budget("2000").is_time);
+  EXPECT_EQ(tune::parse_budget("2000").registrations, 2000);
+  EXPECT_THROW(tune::parse_budget("10x"), Error);
+  EXPECT_THROW(tune::parse_budget("1.5"), Error);
+}
+
+TEST(TuneGrid, CoarseGridHasOneValuePerDecade) {
+  const auto g = tune::coarse_grid();
+  EXPECT_EQ(g.size(), 9u * 9 + 3 * 5 + 2);
+}
+
+TEST(TuneConfig, OutlierBlockReplacedAndLoads) {
+  const std::string yaml = tune::config_with_filter(default_config_yaml(), "Trim", 0.7);
+  EXPECT_NE(yaml.find("TrimmedDistOutlierFilter: {ratio: 0.7}"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("RobustOutlierFilter"), std::string::npos);
+  EXPECT_EQ(parse_pipeline(yaml).outlier_filters.size(), 1u);
+  EXPECT_NO_THROW(parse_pipeline(tune::config_with_filter(default_config_yaml(), "L2", std::nan(""))));
+}
+
+TEST(Tune, CountBudgetKept) {
+  const tune::TuneOptions o = sim_options("tune-count", "600");
+  const tune::TuneResult r = tune::run_tune(o, std::cerr);
+  EXPECT_TRUE(r.complete);
+  EXPECT_LE(r.rows, 600);
+  EXPECT_GE(r.rows, 450);
+  EXPECT_EQ(r.ran, r.rows);
+}
+
+TEST(Tune, TimeBudgetKept) {
+  const tune::TuneOptions o = sim_options("tune-time", "20s");
+  const tune::TuneResult r = tune::run_tune(o, std::cerr);
+  EXPECT_GT(r.rows, 0);
+  EXPECT_GE(r.seconds, 18.0);
+  EXPECT_LE(r.seconds, 22.0);
+}
+
+TEST(Tune, InterruptedTuneResumesWithoutRepeatingRows) {
+  tune::TuneOptions o = sim_options("tune-resume", "600");
+  o.max_jobs = 250;  // stops inside the refined stage's predecessor or the stage itself
+  const tune::TuneResult first = tune::run_tune(o, std::cerr);
+  EXPECT_FALSE(first.complete);
+  EXPECT_EQ(first.ran, 250);
+  const auto coarse_before = ids(o.out + "/coarse.db");
+  o.max_jobs = -1;
+  const tune::TuneResult second = tune::run_tune(o, std::cerr);
+  EXPECT_TRUE(second.complete);
+  EXPECT_EQ(first.ran + second.ran, second.rows);
+  const auto coarse_after = ids(o.out + "/coarse.db");
+  for (auto id : coarse_before) EXPECT_TRUE(coarse_after.count(id));
+  EXPECT_EQ(tune::run_tune(o, std::cerr).ran, 0);
+}
+
+TEST(Tune, GrossOutliersNeverRecommendL2AndConfigsRegister) {
+  const OutlierPair p = outlier_pair();
+  tune::TuneOptions o;
+  o.sources = {p.source};
+  o.budget = tune::parse_budget("700");
+  o.out = test::fresh_path("tune-outliers");
+  o.max_translation = 0.3, o.max_angle_deg = 10;
+  o.progress = false;
+  o.threads = 2;
+  const tune::TuneResult r = tune::run_tune(o, std::cerr);
+  ASSERT_TRUE(r.complete);
+  EXPECT_NE(r.ranking.best.filter, "L2");
+  EXPECT_NE(r.ranking.robust.filter, "L2");
+  double l2 = 0;
+  for (const auto& f : r.ranking.filters)
+    if (f.filter == "L2") l2 = f.median_dt;
+  EXPECT_GT(l2, 3 * r.ranking.best.median_dt);  // L2 is pulled by the outliers
+  for (const char* name : {"best.yaml", "robust.yaml"}) {
+    const Icp icp(load_pipeline(o.out + "/" + name));
+    const Result res = icp(p.reading, p.reference, Eigen::Isometry3d::Identity());
+    EXPECT_LT(translation_error(p.truth, res.transform), 0.05) << name;
+  }
+  std::ifstream md(o.out + "/report.md");
+  std::stringstream text;
+  text << md.rdbuf();
+  EXPECT_NE(text.str().find(r.ranking.best.filter), std::string::npos);
+  EXPECT_NE(text.str().find("ground truth"), std::string::npos);
+}
