@@ -44,7 +44,12 @@ std::string config_with_filter(const std::string& base_yaml, const std::string& 
 }
 
 std::string base_config_text(const std::string& path) {
-  if (path.empty()) return default_config_yaml();
+  if (path.empty()) {  // without its opening comment, which names its Cauchy MAD outlier filter
+    const std::string& yaml = default_config_yaml();
+    std::size_t start = 0;
+    while (start < yaml.size() && yaml[start] == '#') start = yaml.find('\n', start) + 1;
+    return yaml.substr(start);
+  }
   std::ifstream f(path);
   if (!f) throw FileError(path, "", "cannot read the base config");
   std::stringstream s;

@@ -14,10 +14,10 @@ namespace robicp::tune {
 
 namespace {
 std::string pick_comment(const char* what, const Pick& p, const TuneOptions& o) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "robicp tune: %s: %s%s (median translation error %.1f mm)\nbase: %s", what,
-                p.filter.c_str(), std::isnan(p.parameter) ? "" : (" at " + std::to_string(p.parameter)).c_str(),
-                1000 * p.median_dt, o.config.empty() ? "the paper's Table II" : o.config.c_str());
+  char parameter[40] = "", buf[512];
+  if (!std::isnan(p.parameter)) std::snprintf(parameter, sizeof parameter, " at %.6g", p.parameter);
+  std::snprintf(buf, sizeof buf, "robicp tune, %s: %s%s (median translation error %.1f mm)\nbase: %s", what,
+                p.filter.c_str(), parameter, 1000 * p.median_dt, o.config.empty() ? "the paper's Table II" : o.config.c_str());
   return buf;
 }
 

@@ -242,11 +242,11 @@ TuneResult run_tune(const TuneOptions& o, std::ostream& log) {
   }
   const std::vector<study::Row> rows = rows_of(c, {"coarse", "refine"});
   c.result.rows = static_cast<std::int64_t>(rows.size());
+  c.result.seconds = c.elapsed();
   if (!rows.empty()) {
     c.result.ranking = rank_filters(rows);
     c.result.files = write_tune_outputs(o, c.result, rows, log);
   }
-  c.result.seconds = c.elapsed();
   return c.result;
 }
 
