@@ -45,7 +45,7 @@ struct OutlierPair {
   PointCloud reference, reading;
   Eigen::Isometry3d truth;
 };
-OutlierPair outlier_pair() {
+OutlierPair outlier_pair(const std::string& name, Index extra) {
   OutlierPair p;
   p.reference = test::make_room(3000, 1);
   p.truth = test::random_transform(7, 0.3, 5);
@@ -53,11 +53,11 @@ OutlierPair outlier_pair() {
   room.transform(p.truth.inverse());
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(0, 1);
-  const Index n = room.size(), extra = 2500;
+  const Index n = room.size();
   p.reading.points.resize(3, n + extra);
   p.reading.points.leftCols(n) = room.points;
   for (Index i = 0; i < extra; ++i) p.reading.points.col(n + i) = Eigen::Vector3f(6 + 3 * u(rng), 4 * u(rng), 3 * u(rng));
-  const std::string dir = test::fresh_path("tune-pair");
+  const std::string dir = test::fresh_path(name);
   fs::create_directories(dir);
   write_cloud(dir + "/ref.csv", p.reference);
   write_cloud(dir + "/read.csv", p.reading);
@@ -124,7 +124,7 @@ TEST(Tune, InterruptedTuneResumesWithoutRepeatingRows) {
 }
 
 TEST(Tune, GrossOutliersNeverRecommendL2AndConfigsRegister) {
-  const OutlierPair p = outlier_pair();
+  const OutlierPair p = outlier_pair("tune-outlier-pair", 2500);
   tune::TuneOptions o;
   o.sources = {p.source};
   o.budget = tune::parse_budget("700");
@@ -150,4 +150,27 @@ TEST(Tune, GrossOutliersNeverRecommendL2AndConfigsRegister) {
   text << md.rdbuf();
   EXPECT_NE(text.str().find(r.ranking.best.filter), std::string::npos);
   EXPECT_NE(text.str().find("ground truth"), std::string::npos);
+}
+
+TEST(Tune, PairWithoutTransformScoredAgainstConsensus) {
+  const OutlierPair p = outlier_pair("tune-clean-pair", 0);
+  tune::TuneOptions o;
+  o.sources = {p.source.substr(0, p.source.rfind(','))};  // pair:REF,READ
+  o.budget = tune::parse_budget("300");
+  o.out = test::fresh_path("tune-consensus");
+  o.max_translation = 0.3, o.max_angle_deg = 10;
+  o.progress = false;
+  o.threads = 2;
+  const tune::TuneResult r = tune::run_tune(o, std::cerr);
+  ASSERT_EQ(r.references.size(), 1u);
+  EXPECT_TRUE(r.references[0].consensus);
+  EXPECT_GT(r.references[0].total, 0);
+  EXPECT_LT(translation_error(p.truth, read_transform(o.out + "/consensus-0.txt")), 0.05);
+  const std::string meta = study::ResultsDb(o.out + "/coarse.db", study::ResultsDb::Mode::ReadOnly).meta("reference");
+  EXPECT_NE(meta.find("consensus"), std::string::npos) << meta;
+  std::ifstream md(o.out + "/report.md");
+  std::stringstream text;
+  text << md.rdbuf();
+  EXPECT_NE(text.str().find("consensus:"), std::string::npos);
+  EXPECT_LT(r.ranking.best.median_dt, 0.05);
 }

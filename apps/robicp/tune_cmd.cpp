@@ -46,6 +46,8 @@ void add_tune_command(CLI::App& app) {
   cmd->add_option("--perturbation", o->perturbation, "maximum start perturbation, e.g. 0.3m,10deg (default: the paper's 1m,25deg)");
   cmd->add_option("--min-overlap", o->run.min_overlap, "sequence sources: smallest overlap of a pair")->capture_default_str();
   cmd->add_option("--max-overlap", o->run.max_overlap, "sequence sources: largest overlap of a pair")->capture_default_str();
+  cmd->add_option("--initial", o->run.initial, "pair:REF,READ without a transform: the consensus' start, a 4x4 reading -> reference file (default: identity)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--seed", o->run.seed, "seed of every random choice")->capture_default_str();
   cmd->add_flag("!--no-progress", o->run.progress, "no progress bar");
   cmd->add_flag("--small-scans", o->run.small_scans, "simulated sources: coarse scans (quick trials)");

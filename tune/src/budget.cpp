@@ -60,7 +60,7 @@ StageSize size_stage(std::int64_t registrations, int configs, int sequence_sourc
   StageSize s;
   const std::int64_t units = registrations / std::max(1, configs);  // pairs x perturbations
   for (int p = 12; p >= 1 && sequence_sources > 0; --p)
-    if (units / (static_cast<std::int64_t>(sequence_sources) * p + pair_sources) >= 8 || p == 1) {
+    if (units / (static_cast<std::int64_t>(sequence_sources) * p + pair_sources) >= 4 || p == 1) {
       s.pairs = p;
       break;
     }

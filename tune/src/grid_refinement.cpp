@@ -50,14 +50,27 @@ std::vector<double> inside(double a, double b, int n, bool log) {
   std::vector<double> v = log ? study::log_grid(a, b, n + 2, true) : study::linear_grid(a, b, n + 2);
   return std::vector<double>(v.begin() + 1, v.end() - 1);
 }
+
+// Round-robin over the filters (each filter's first value, then each one's second...), so that a stage cut
+// by the time budget has refined every filter about as much.
+std::vector<FilterConfig> interleaved(const std::vector<std::vector<FilterConfig>>& per_filter) {
+  std::vector<FilterConfig> out;
+  for (std::size_t i = 0, added = 1; added; ++i) {
+    added = 0;
+    for (const auto& values : per_filter)
+      if (i < values.size()) out.push_back(values[i]), ++added;
+  }
+  return out;
+}
 }  // namespace
 
 std::vector<FilterConfig> refine_grid(const std::vector<study::Row>& rows, int per_filter) {
   const std::vector<rp::Sample> l1 = rp::median_curve(rows, "L1", rp::kAll);
   const double l1_dt = l1.empty() ? std::numeric_limits<double>::quiet_NaN() : l1.front().median_dt;
-  std::vector<FilterConfig> out;
+  std::vector<std::vector<FilterConfig>> out;
   for (const std::string& f : rp::filters_of(rows)) {
     if (!rp::is_parametrized(rows, f)) continue;
+    out.emplace_back();
     const std::vector<rp::Sample> curve = rp::median_curve(rows, f, rp::kAll);
     const rp::Sample best = rp::best_sample(curve);
     const rp::Valley valley = rp::flat_valley(curve, l1_dt);
@@ -69,10 +82,10 @@ std::vector<FilterConfig> refine_grid(const std::vector<study::Row>& rows, int p
     for (double v : inside(a, b, per_filter, r.log)) {
       bool sampled = false;
       for (const rp::Sample& s : curve) sampled |= std::abs(s.parameter - v) <= 1e-12 * std::abs(v);
-      if (!sampled) out.push_back({f, v});
+      if (!sampled) out.back().push_back({f, v});
     }
   }
-  return out;
+  return interleaved(out);
 }
 
 }  // namespace robicp::tune

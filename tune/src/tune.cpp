@@ -60,8 +60,8 @@ std::string with_consensus(Context& c, const std::string& source, std::size_t k)
     ConsensusOptions co;
     co.max_translation = c.o.max_translation, co.max_angle_deg = c.o.max_angle_deg;
     co.config = c.o.config, co.seed = c.o.seed, co.threads = c.o.threads;
-    const Consensus r = consensus_transform(read_cloud(files.reference), read_cloud(files.reading),
-                                            Eigen::Isometry3d::Identity(), co);
+    const Eigen::Isometry3d initial = c.o.initial.empty() ? Eigen::Isometry3d::Identity() : read_transform(c.o.initial);
+    const Consensus r = consensus_transform(read_cloud(files.reference), read_cloud(files.reading), initial, co);
     write_transform(file, r.transform);
     c.state.set(key, std::to_string(r.agreeing) + " " + std::to_string(r.total));
   }
@@ -95,6 +95,14 @@ std::string reference_meta(const Context& c) {
 
 std::vector<study::Row> rows_of(const Context& c, const std::vector<std::string>& names);
 
+// Rows stored in the coarse and refined stages.
+std::int64_t stored(const Context& c) {
+  std::int64_t n = 0;
+  for (const char* name : {"coarse.db", "refine.db"})
+    if (fs::exists(c.path(name))) n += study::ResultsDb(c.path(name), study::ResultsDb::Mode::ReadOnly).count();
+  return n;
+}
+
 // Runs one stage into OUT/<name>.db within the time and job limits; false if it was stopped.
 bool run_stage(Context& c, const std::string& name, const study::PlanOptions& p) {
   if (c.jobs_left == 0 || (c.o.budget.is_time && c.time_left() <= 0)) return c.result.complete = false;
@@ -105,7 +113,7 @@ bool run_stage(Context& c, const std::string& name, const study::PlanOptions& p)
   r.progress = c.o.progress;
   r.max_jobs = c.jobs_left;
   if (!c.o.budget.is_time) {  // a count budget bounds the rows of every stage together
-    const std::int64_t left = c.o.budget.registrations - static_cast<std::int64_t>(rows_of(c, {"coarse", "refine"}).size());
+    const std::int64_t left = c.o.budget.registrations - stored(c);
     r.max_jobs = r.max_jobs < 0 ? left : std::min(r.max_jobs, left);
   }
   r.label = "tune " + name;

@@ -27,7 +27,7 @@ struct Cost {
 };
 
 // Pairs per sequence source and perturbations per pair for a stage of `configs` configurations that
-// should take about `registrations`: with enough room the paper's 12 pairs per sequence, at least 8
+// should take about `registrations`: with enough room the paper's 12 pairs per sequence, at least 4
 // perturbations before a sequence gives more pairs, at most the paper's 128 perturbations; never below 1.
 struct StageSize {
   int pairs = 1;          // per sequence source (a pair:... source always gives one)

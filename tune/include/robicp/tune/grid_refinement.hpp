@@ -23,7 +23,8 @@ std::vector<study::FilterConfig> coarse_grid();
 // For each parametrized filter with rows: `per_filter` new values evenly spaced (log or linear as the
 // filter is sampled) strictly between the sampled neighbours of its valley (the flat valley of the
 // all-pair median curve; the best sample alone when the valley is empty), clipped to the filter's range.
-// Values already sampled are left out. Filters in Table III's order.
+// Values already sampled are left out. Interleaved: every filter's first value (Table III's order), then
+// every filter's second...: a stage cut by the time budget has refined all filters about as much.
 std::vector<study::FilterConfig> refine_grid(const std::vector<study::Row>& rows, int per_filter = 7);
 
 }  // namespace robicp::tune

@@ -37,6 +37,7 @@ struct TuneOptions {
   int threads = 0;                   // 0 = all cores
   double max_translation = 1.0, max_angle_deg = 25.0;  // start perturbations (the paper's)
   double min_overlap = 0.4, max_overlap = 1.0;         // pairs of sequence sources
+  std::string initial;               // pair sources without a transform: the consensus' start (4x4 file); "" = identity
   std::uint64_t seed = 1;
   bool progress = true;
   bool small_scans = false;          // simulator: coarse scans (tests)
