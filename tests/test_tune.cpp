@@ -39,6 +39,13 @@ std::set<std::int64_t> ids(const std::string& db) {
   return {v.begin(), v.end()};
 }
 
+std::string text_of(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
 // A room scanned twice, the reading moved by `truth` and given a block of gross outliers outside the room.
 struct OutlierPair {
   std::string source;
@@ -145,11 +152,9 @@ TEST(Tune, GrossOutliersNeverRecommendL2AndConfigsRegister) {
     const Result res = icp(p.reading, p.reference, Eigen::Isometry3d::Identity());
     EXPECT_LT(translation_error(p.truth, res.transform), 0.05) << name;
   }
-  std::ifstream md(o.out + "/report.md");
-  std::stringstream text;
-  text << md.rdbuf();
-  EXPECT_NE(text.str().find(r.ranking.best.filter), std::string::npos);
-  EXPECT_NE(text.str().find("ground truth"), std::string::npos);
+  const std::string report = text_of(o.out + "/report.md");
+  EXPECT_NE(report.find(r.ranking.best.filter), std::string::npos);
+  EXPECT_NE(report.find("ground truth"), std::string::npos);
 }
 
 TEST(Tune, PairWithoutTransformScoredAgainstConsensus) {
@@ -168,9 +173,7 @@ TEST(Tune, PairWithoutTransformScoredAgainstConsensus) {
   EXPECT_LT(translation_error(p.truth, read_transform(o.out + "/consensus-0.txt")), 0.05);
   const std::string meta = study::ResultsDb(o.out + "/coarse.db", study::ResultsDb::Mode::ReadOnly).meta("reference");
   EXPECT_NE(meta.find("consensus"), std::string::npos) << meta;
-  std::ifstream md(o.out + "/report.md");
-  std::stringstream text;
-  text << md.rdbuf();
-  EXPECT_NE(text.str().find("consensus:"), std::string::npos);
+  const std::string report = text_of(o.out + "/report.md");
+  EXPECT_NE(report.find("consensus:"), std::string::npos);
   EXPECT_LT(r.ranking.best.median_dt, 0.05);
 }
