@@ -10,6 +10,7 @@
 
 #include "robicp/io/io.hpp"
 #include "robicp/pipeline/config.hpp"
+#include "robicp/study/cluster/plan_file.hpp"
 #include "robicp/study/results_db.hpp"
 #include "robicp/tune/budget.hpp"
 #include "robicp/tune/config_writer.hpp"
@@ -87,6 +88,19 @@ TEST(TuneBudget, ParsesTimesAndCounts) {
 TEST(TuneGrid, CoarseGridHasOneValuePerDecade) {
   const auto g = tune::coarse_grid();
   EXPECT_EQ(g.size(), 9u * 9 + 3 * 5 + 2);
+}
+
+TEST(TuneGrid, ExplicitConfigurationsKeptInThePlanTextAndFile) {
+  study::PlanOptions o;
+  o.sources = {"sim:structured"};
+  o.configs = {{"L1", std::nan("")}, {"Trim", 0.25}};
+  const study::Plan plan(o);
+  EXPECT_EQ(plan.configs().size(), 2u);
+  EXPECT_NE(plan.to_text().find("configs: [L1 nan] [Trim 0.25]"), std::string::npos) << plan.to_text();
+  const study::PlanFile back = study::parse_plan_yaml(study::plan_yaml({o, 1}), "<plan>");
+  EXPECT_EQ(study::Plan(back.options).to_text(), plan.to_text());
+  study::PlanOptions plain;  // without configs: the text of before
+  EXPECT_EQ(study::Plan(plain).to_text().find("configs:"), std::string::npos);
 }
 
 TEST(TuneConfig, OutlierBlockReplacedAndLoads) {

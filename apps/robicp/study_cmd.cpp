@@ -42,7 +42,7 @@ study::Plan make_plan(const StudyOptions& o) {
 void add_plan_options(CLI::App* cmd, StudyOptions& o) {
   cmd->add_option("--preset", o.preset, "smoke (~1 min), quick (~6 min on 2 cores), paper (2 359 296 registrations)")
       ->check(CLI::IsMember({"smoke", "quick", "paper"}))->capture_default_str();
-  cmd->add_option("--source", o.sources, "sim:ENV (structured, semi-structured, unstructured), eth:DIR, list:POSEFILE, derived:CLOUD; repeatable");
+  cmd->add_option("--source", o.sources, "sim:ENV (structured, semi-structured, unstructured), eth:DIR, list:POSEFILE, derived:CLOUD, pair:REF,READ,T.txt; repeatable");
   cmd->add_option("--filter", o.filters, "only these of the paper's filters (e.g. \"Cauchy MAD\"); repeatable");
   cmd->add_option("--pairs", o.pairs, "pairs per source (overlaps spread over 40-100 %)");
   cmd->add_option("--perturbations", o.perturbations, "random initial perturbations per pair and configuration");

@@ -151,9 +151,10 @@ std::vector<study::Row> rows_of(const Context& c, const std::vector<std::string>
 // The wall time per registration and the fixed cost of a stage, measured on a small stage (time budgets).
 Cost calibrate(Context& c) {
   if (!c.state.has("cost")) {
+    // 14 configurations evenly picked along the coarse grid: its mix of fast and slow ones.
+    const std::vector<FilterConfig> grid = only_asked(c, coarse_grid());
     std::vector<FilterConfig> once;
-    for (const FilterConfig& x : only_asked(c, coarse_grid()))
-      if (once.empty() || once.back().filter != x.filter) once.push_back({x.filter, paper_parameter(x.filter)});
+    for (std::size_t i = 0, n = std::min<std::size_t>(14, grid.size()); i < n; ++i) once.push_back(grid[i * grid.size() / n]);
     const double t0 = c.elapsed();
     if (!run_stage(c, "calibrate", plan_options(c, once, 1, 2))) return {};
     const double wall = c.elapsed() - t0;
@@ -176,28 +177,66 @@ int total_pairs(const Context& c, int pairs) {
   return n;
 }
 
+// The most pairs, up to `pairs`, that every sequence source offers in the overlap range (halving until they do).
+int offered_pairs(const Context& c, int pairs) {
+  for (; pairs > 1; pairs /= 2) {
+    try {
+      study::Plan(plan_options(c, {{"L1", std::nan("")}}, pairs, 1)).resolve_pairs();
+      return pairs;
+    } catch (const Error& e) {
+      c.log << "fewer than " << pairs << " pairs: " << e.what() << "\n";
+    }
+  }
+  return 1;
+}
+
 // The coarse stage's pairs per sequence and starts: half of what is left of the budget.
 study::PlanOptions coarse_plan(Context& c, const Cost& cost, const std::vector<FilterConfig>& configs) {
   if (!c.state.has("pairs")) {
     const int pairs_sources = static_cast<int>(std::count_if(c.sources.begin(), c.sources.end(), is_pair));
     const int seq = static_cast<int>(c.sources.size()) - pairs_sources;
     const std::int64_t n = c.o.budget.is_time ? cost.registrations_in(c.time_left() / 2) : c.o.budget.registrations / 2;
-    const StageSize s = size_stage(n, static_cast<int>(configs.size()), seq, pairs_sources);
+    StageSize s = size_stage(n, static_cast<int>(configs.size()), seq, pairs_sources);
+    if (const int offered = offered_pairs(c, s.pairs); offered < s.pairs)
+      s = {offered, perturbations_for(n, static_cast<int>(configs.size()), total_pairs(c, offered))};
     c.state.set("coarse_perturbations", std::to_string(s.perturbations));
     c.state.set("pairs", std::to_string(s.pairs));
   }
   return plan_options(c, configs, std::stoi(c.state.get("pairs")), std::stoi(c.state.get("coarse_perturbations")));
 }
 
+// How much longer a registration of `grid` takes than the mean coarse one: each configuration costs what the
+// coarse sample of its filter nearest in parameter cost (configurations in a valley converge sooner).
+double relative_cost(const std::vector<study::Row>& coarse, const std::vector<FilterConfig>& grid) {
+  double all = 0, refined = 0;
+  for (const auto& r : coarse) all += r.seconds;
+  for (const FilterConfig& g : grid) {
+    double nearest = std::numeric_limits<double>::infinity(), sum = 0;
+    int n = 0;
+    for (const auto& r : coarse) {
+      if (r.filter != g.filter) continue;
+      const double d = std::abs(std::log(r.parameter / g.parameter));
+      if (d < nearest - 1e-9) nearest = d, sum = 0, n = 0;
+      if (d <= nearest + 1e-9) sum += r.seconds, ++n;
+    }
+    refined += n ? sum / n : all / coarse.size();
+  }
+  return all > 0 && !grid.empty() ? (refined / grid.size()) / (all / coarse.size()) : 1.0;
+}
+
 // The refined stage: its grid from the coarse rows, its starts from the rest of the budget, both kept.
 study::PlanOptions refine_plan(Context& c, Cost cost, double coarse_seconds, std::int64_t coarse_ran,
                                const study::PlanOptions& coarse) {
   if (!c.state.has("refine_configs")) {
-    const std::vector<FilterConfig> grid = refine_grid(rows_of(c, {"coarse"}));
+    const std::vector<study::Row> rows = rows_of(c, {"coarse"});
+    const std::vector<FilterConfig> grid = refine_grid(rows);
     if (grid.empty()) return {};
     if (coarse_ran > 0) cost.seconds_per_registration = std::max(0.0, coarse_seconds - cost.overhead_seconds) / coarse_ran;
+    cost.seconds_per_registration *= relative_cost(rows, grid);
     const std::int64_t coarse_jobs = study::Plan(coarse).size();
-    const std::int64_t n = c.o.budget.is_time ? cost.registrations_in(c.time_left())
+    const std::int64_t unit = static_cast<std::int64_t>(grid.size()) * total_pairs(c, coarse.pairs);  // one start more
+    // A time budget rounds to the nearest start count (the hard stop cuts the excess), a count rounds down.
+    const std::int64_t n = c.o.budget.is_time ? cost.registrations_in(c.time_left()) + unit / 2
                                               : c.o.budget.registrations - coarse_jobs;
     const int perts = perturbations_for(n, static_cast<int>(grid.size()), total_pairs(c, coarse.pairs));
     c.state.set("refine_perturbations", std::to_string(perts));

@@ -6,10 +6,11 @@
 //   consensus      for a pair:REF,READ without a transform: the reference transform is a consensus of
 //                  registrations from perturbed starts (consensus.hpp), written to OUT/consensus-K.txt; its
 //                  share of agreeing runs goes into the databases' meta "reference" and report.md.
-//   calibrate.db   (time budgets) each of the filters once on the first pair of each source, 2 starts: the
-//                  wall time per registration on the threads used and the fixed cost of a stage.
+//   calibrate.db   (time budgets) 14 configurations evenly picked along the coarse grid on the first pair of
+//                  each source, 2 starts: the wall time per registration on the threads used and the fixed
+//                  cost of a stage.
 //   coarse.db      the coarse grid (grid_refinement.hpp) over the pairs at the overlaps the sources offer,
-//                  sized to half the budget left.
+//                  sized to half the budget left (budget.hpp; fewer pairs if a sequence offers fewer).
 //   refine.db      each parametrized filter's grid refined around its valley (derived from coarse.db's rows),
 //                  same pairs and starts, sized with the coarse stage's measured cost to the rest of it.
 // A time budget is a hard stop: past it no new registration starts, the ones running finish, and the
