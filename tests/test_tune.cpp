@@ -103,6 +103,18 @@ TEST(TuneGrid, ExplicitConfigurationsKeptInThePlanTextAndFile) {
   EXPECT_EQ(study::Plan(plain).to_text().find("configs:"), std::string::npos);
 }
 
+TEST(TuneGrid, AddedStartsContinueTheStartsOfBefore) {
+  study::PlanOptions o;
+  o.sources = {"sim:structured"};
+  o.configs = {{"L1", std::nan("")}};
+  o.perturbations = 3;
+  study::PlanOptions more = o;
+  more.first_perturbation = 2, more.perturbations = 1;
+  const study::StudyPair pair;
+  EXPECT_TRUE(study::Plan(more).initial(pair, 0, 0).isApprox(study::Plan(o).initial(pair, 0, 2)));
+  EXPECT_NE(study::Plan(more).to_text().find("first_perturbation: 2"), std::string::npos);
+}
+
 TEST(TuneConfig, OutlierBlockReplacedAndLoads) {
   const std::string yaml = tune::config_with_filter(default_config_yaml(), "Trim", 0.7);
   EXPECT_NE(yaml.find("TrimmedDistOutlierFilter: {ratio: 0.7}"), std::string::npos) << yaml;

@@ -68,7 +68,8 @@ JobKey Plan::job(std::int64_t id) const {
 }
 
 Eigen::Isometry3d Plan::initial(const StudyPair& pair, int pair_index, int perturbation) const {
-  const std::uint64_t seed = derive_seed(derive_seed(options_.seed, 1000 + pair_index), perturbation);
+  const std::uint64_t seed =
+      derive_seed(derive_seed(options_.seed, 1000 + pair_index), options_.first_perturbation + perturbation);
   return pair.truth * random_perturbation(seed, options_.max_translation, options_.max_angle_deg);
 }
 
@@ -181,6 +182,7 @@ std::string Plan::to_text() const {
     << o.perturbations << "\nperturbation: " << o.max_translation << " m " << o.max_angle_deg << " deg\ngrid: " << o.grid.z1
     << " " << o.grid.z2 << " " << o.grid.linear << "\nfilters:";
   for (const auto& f : o.filters) s << " [" << f << "]";
+  if (o.first_perturbation != 0) s << "\nfirst_perturbation: " << o.first_perturbation;
   if (!o.configs.empty()) {
     s << "\nconfigs:";
     for (const auto& c : o.configs) s << " [" << c.filter << " " << c.parameter << "]";

@@ -88,7 +88,7 @@ Row run_job(const Plan& plan, const Icp& icp, const StudyPair& pair, const Refer
   r.overlap = pair.overlap;
   r.filter = plan.configs()[k.config].filter;
   r.parameter = plan.configs()[k.config].parameter;
-  r.perturbation = k.perturbation;
+  r.perturbation = plan.options().first_perturbation + k.perturbation;
   r.initial = plan.initial(pair, k.pair, k.perturbation);
   const Result res = icp.align(reading, ref, r.initial, &starts.get(icp, k.perturbation));
   r.final_ = res.transform;

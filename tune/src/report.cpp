@@ -47,7 +47,7 @@ std::string markdown(const TuneOptions& o, const TuneResult& res, std::size_t ro
     << ranking_markdown(res.ranking) << "\nConfigs: [best.yaml](best.yaml), [robust.yaml](robust.yaml) "
     << "(`robicp register --config`, `robicp map --config`, `Pipeline.from_yaml`).\n";
   if (!fig.empty()) s << "\n## Valleys\n\nMedian translation error against each filter's parameter, all pairs; the flat valley shaded.\n\n![valleys](" << fig << ")\n";
-  s << "\nThe stage databases (coarse.db, refine.db) are study results: `robicp report " << o.out << "/coarse.db --out DIR`.\n";
+  s << "\nThe stage databases (coarse.db, refine*.db) are study results: `robicp report " << o.out << "/coarse.db --out DIR`.\n";
   return s.str();
 }
 }  // namespace

@@ -39,12 +39,15 @@ struct Context {
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
   // Seconds left for registrations: the budget minus a margin for the report.
-  double time_left() const { return o.budget.seconds * 0.98 - 1.0 - elapsed(); }
+  double time_left() const { return o.budget.seconds * 0.99 - 0.5 - elapsed(); }
   std::string path(const std::string& name) const { return (fs::path(o.out) / name).string(); }
   bool stopped() const { return !result.complete; }
 };
 
 bool is_pair(const std::string& s) { return s.rfind("pair:", 0) == 0; }
+
+// The stages whose rows are ranked (and counted by a count budget).
+const std::vector<std::string> kRowStages = {"coarse", "refine", "refine-2", "refine-3", "refine-4"};
 
 // The consensus reference of a pair without a transform, computed once and kept in OUT.
 std::string with_consensus(Context& c, const std::string& source, std::size_t k) {
@@ -98,8 +101,8 @@ std::vector<study::Row> rows_of(const Context& c, const std::vector<std::string>
 // Rows stored in the coarse and refined stages.
 std::int64_t stored(const Context& c) {
   std::int64_t n = 0;
-  for (const char* name : {"coarse.db", "refine.db"})
-    if (fs::exists(c.path(name))) n += study::ResultsDb(c.path(name), study::ResultsDb::Mode::ReadOnly).count();
+  for (const std::string& name : kRowStages)
+    if (fs::exists(c.path(name + ".db"))) n += study::ResultsDb(c.path(name + ".db"), study::ResultsDb::Mode::ReadOnly).count();
   return n;
 }
 
@@ -246,6 +249,29 @@ study::PlanOptions refine_plan(Context& c, Cost cost, double coarse_seconds, std
                       std::stoi(c.state.get("refine_perturbations")));
 }
 
+// Stages of more starts for the refined grid while the budget has room for them (the calibrated sizes are
+// estimates; these use the refined stage's own measured speed): refine-2, refine-3, refine-4.
+void add_starts(Context& c, study::PlanOptions p, double seconds, std::int64_t ran) {
+  const std::int64_t unit = static_cast<std::int64_t>(p.configs.size()) * total_pairs(c, p.pairs);
+  for (int k = 2; k <= 4 && !c.stopped(); ++k) {
+    const std::string name = "refine-" + std::to_string(k), key = name + "_perturbations";
+    p.first_perturbation += p.perturbations;
+    if (!c.state.has(key)) {
+      if (c.o.budget.is_time && ran <= 0) return;  // no speed measured (a resumed run past the refined stage)
+      const Cost cost{0, seconds / ran};
+      const std::int64_t n = c.o.budget.is_time ? cost.registrations_in(c.time_left()) + unit / 2
+                                                : c.o.budget.registrations - stored(c);
+      if (c.o.budget.is_time ? c.time_left() < 0.03 * c.o.budget.seconds : n < unit) return;
+      c.state.set(key, std::to_string(perturbations_for(n, static_cast<int>(p.configs.size()), total_pairs(c, p.pairs))));
+    }
+    p.perturbations = std::stoi(c.state.get(key));
+    const double t0 = c.elapsed();
+    const std::int64_t ran0 = c.result.ran;
+    run_stage(c, name, p);
+    seconds = c.elapsed() - t0, ran = c.result.ran - ran0;
+  }
+}
+
 // OUT holds this tune (or nothing yet): the same sources and budget.
 void adopt(Context& c) {
   std::string sources;
@@ -284,10 +310,12 @@ TuneResult run_tune(const TuneOptions& o, std::ostream& log) {
     const std::int64_t ran0 = c.result.ran;
     if (run_stage(c, "coarse", coarse)) {
       const study::PlanOptions refine = refine_plan(c, cost, c.elapsed() - t0, c.result.ran - ran0, coarse);
-      if (!refine.configs.empty()) run_stage(c, "refine", refine);
+      const double t1 = c.elapsed();
+      const std::int64_t ran1 = c.result.ran;
+      if (!refine.configs.empty() && run_stage(c, "refine", refine)) add_starts(c, refine, c.elapsed() - t1, c.result.ran - ran1);
     }
   }
-  const std::vector<study::Row> rows = rows_of(c, {"coarse", "refine"});
+  const std::vector<study::Row> rows = rows_of(c, kRowStages);
   c.result.rows = static_cast<std::int64_t>(rows.size());
   c.result.seconds = c.elapsed();
   if (!rows.empty()) {

@@ -38,6 +38,7 @@ std::string plan_yaml(const PlanFile& p) {
   out << YAML::Key << "min_overlap" << YAML::Value << o.min_overlap;
   out << YAML::Key << "max_overlap" << YAML::Value << o.max_overlap;
   out << YAML::Key << "perturbations" << YAML::Value << o.perturbations;
+  if (o.first_perturbation != 0) out << YAML::Key << "first_perturbation" << YAML::Value << o.first_perturbation;
   out << YAML::Key << "max_translation" << YAML::Value << o.max_translation;
   out << YAML::Key << "max_angle_deg" << YAML::Value << o.max_angle_deg;
   out << YAML::Key << "grid" << YAML::Value << YAML::Flow << std::vector<int>{o.grid.z1, o.grid.z2, o.grid.linear};
@@ -74,6 +75,7 @@ PlanFile parse_plan_yaml(const std::string& text, const std::string& where) {
   o.min_overlap = get<double>(root, "min_overlap", where);
   o.max_overlap = get<double>(root, "max_overlap", where);
   o.perturbations = get<int>(root, "perturbations", where);
+  if (root["first_perturbation"]) o.first_perturbation = root["first_perturbation"].as<int>();
   o.max_translation = get<double>(root, "max_translation", where);
   o.max_angle_deg = get<double>(root, "max_angle_deg", where);
   const auto grid = get<std::vector<int>>(root, "grid", where);

@@ -20,6 +20,7 @@ struct PlanOptions {
   int pairs = 12;             // per source, overlaps spread uniformly over [min_overlap, max_overlap]
   double min_overlap = 0.4, max_overlap = 1.0;
   int perturbations = 128;    // per pair and configuration
+  int first_perturbation = 0; // the starts are [first, first + perturbations) (robicp tune's added starts)
   double max_translation = 1.0, max_angle_deg = 25.0;  // the paper's perturbation
   GridSize grid;
   std::vector<std::string> filters;  // subset of the paper's 14 names; empty = all

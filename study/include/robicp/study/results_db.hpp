@@ -20,7 +20,7 @@ struct Row {
   double overlap = 0;
   std::string filter;       // the paper's name, e.g. "Cauchy MAD"
   double parameter = 0;     // the studied parameter (NaN for L1, L2)
-  int perturbation = 0;     // index in [0, perturbations)
+  int perturbation = 0;     // index of the start: the plan's first_perturbation + [0, perturbations)
   Eigen::Isometry3d initial = Eigen::Isometry3d::Identity(), final_ = Eigen::Isometry3d::Identity();
   double dt = 0, dtheta = 0;  // |Delta_T| (m) and theta (rad) of T_gt^-1 T_final (paper, Experiments)
   int iterations = 0;

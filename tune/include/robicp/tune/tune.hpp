@@ -13,6 +13,8 @@
 //                  sized to half the budget left (budget.hpp; fewer pairs if a sequence offers fewer).
 //   refine.db      each parametrized filter's grid refined around its valley (derived from coarse.db's rows),
 //                  same pairs and starts, sized with the coarse stage's measured cost to the rest of it.
+//   refine-2..4    more starts of the refined grid while the budget has room (3 % of a time budget, one
+//                  start per configuration and pair of a count), sized with the previous stage's speed.
 // A time budget is a hard stop: past it no new registration starts, the ones running finish, and the
 // ranking uses what was stored. L1 is always run: it defines the flat valleys. The decisions (pairs,
 // perturbations, refined grid, costs) are kept in OUT/tune-state.txt, so a resumed run replays them; a
