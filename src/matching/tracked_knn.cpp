@@ -185,7 +185,9 @@ bool TrackedKnn::reuse(const Matrix3Xf& queries, Index i, Index end, ThreeOfFour
       bound = three.bound[lane];
       return false;
     }
-    return accept(i, ids, d2, sorted_four(three.d[lane], t_ids, ids, d2), three.outsider_min[lane], bound);
+    sorted_four(three.d[lane], t_ids, ids, d2);  // passed: accept's test would repeat the same operations
+    write_answer(i, ids, d2, 3);
+    return true;
   }
   const float* q = queries.col(i).data();
   const float* x = tracked_xyz_.data() + i * 3 * tracked_;
@@ -262,6 +264,12 @@ bool TrackedKnn::accept(Index i, const int* ids, const float* d2, int members, f
   const int have = std::min(members, k_);
   const float kth = have > 0 ? std::sqrt(d2[have - 1]) : 0.f;
   if (!detail::members_are_nearest(kth, outsider_min, max_dist_, have == k_)) return false;
+  write_answer(i, ids, d2, have);
+  return true;
+}
+
+// The answer of query i: its `have` closest members (ids / d2, closest first) within max_dist, -1 beyond.
+void TrackedKnn::write_answer(Index i, const int* ids, const float* d2, int have) {
   int* out_ids = ids_.data() + i * k_;
   float* out_d2 = dists2_.data() + i * k_;
   const float max_d2 = max_dist_ * max_dist_;
@@ -270,7 +278,6 @@ bool TrackedKnn::accept(Index i, const int* ids, const float* d2, int members, f
     out_ids[j] = in_range ? ids[j] : -1;
     out_d2[j] = in_range ? d2[j] : kInf;
   }
-  return true;
 }
 
 }  // namespace robicp

@@ -42,6 +42,7 @@ class TrackedKnn {
   void test_three_of_four(const Matrix3Xf& queries, Index i, Index end, ThreeOfFour& out) const;
   int sorted_members(const float* q, Index i, int* ids, float* d2) const;
   bool accept(Index i, const int* ids, const float* d2, int members, float outsider_min, float& bound);
+  void write_answer(Index i, const int* ids, const float* d2, int have);
   // Searches the `count` queries `which` (bounds: squared) as one packet; count is reset to 0. Returns count.
   int search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count);
 
