@@ -2,6 +2,7 @@
 #include "registration.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -29,7 +30,27 @@ struct WeightSummary {
 };
 WeightSummary summarize(const Eigen::ArrayXf& w) {
   WeightSummary s;
-  for (Index i = 0; i < w.size(); ++i) {
+  Index i = 0;
+#if defined(__SSE2__)
+  // 4 at a time, as lane masks (the scalar loop's compares and bool updates do not vectorise): the same counts.
+  const __m128 tiny = _mm_set1_ps(std::numeric_limits<float>::min()), zero = _mm_setzero_ps();
+  const __m128 inf = _mm_set1_ps(std::numeric_limits<float>::infinity());
+  const __m128 magnitude = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+  __m128i kept = _mm_setzero_si128();
+  __m128 positive = zero, finite = _mm_castsi128_ps(_mm_set1_epi32(-1));
+  for (; i + 4 <= w.size(); i += 4) {
+    const __m128 x = _mm_loadu_ps(w.data() + i);
+    kept = _mm_sub_epi32(kept, _mm_castps_si128(_mm_cmpgt_ps(x, tiny)));  // a true lane is -1
+    positive = _mm_or_ps(positive, _mm_cmpgt_ps(x, zero));
+    finite = _mm_and_ps(finite, _mm_cmplt_ps(_mm_and_ps(x, magnitude), inf));  // NaN compares false
+  }
+  alignas(16) std::int32_t counts[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(counts), kept);
+  for (const std::int32_t c : counts) s.kept += c;
+  s.any_positive = _mm_movemask_ps(positive) != 0;
+  s.finite = _mm_movemask_ps(finite) == 0xf;
+#endif
+  for (; i < w.size(); ++i) {
     s.kept += w[i] > std::numeric_limits<float>::min();
     s.any_positive |= w[i] > 0;
     s.finite &= std::isfinite(w[i]);
