@@ -46,6 +46,14 @@ std::string join(const Names& names) {
   return s;
 }
 
+// Welsch's weight where it can be above the floor: exp(-88) < FLT_MIN, so beyond that weigh() clamps any
+// exp to the floor, and libm's exp of a large negative argument (its underflow path) is not worth calling.
+inline double welsch_above_floor(double e, double k) {
+  static_assert(kMinRobustWeight > 6.1e-39f, "exp(-88) must be below the weight floor");
+  const double r = e / k;
+  return r * r > 88 ? 0.0 : robust::welsch(e, k);
+}
+
 // Table I's weight of function F (compile-time, so weigh<F>() inlines it).
 template <RobustFunction F>
 inline double weight_of(double e, double k) {
@@ -56,7 +64,7 @@ inline double weight_of(double e, double k) {
   else if constexpr (F == R::Cauchy) return robust::cauchy(e, k);
   else if constexpr (F == R::GM) return robust::gm(e, k);
   else if constexpr (F == R::SC) return robust::sc(e, k);
-  else if constexpr (F == R::Welsch) return robust::welsch(e, k);
+  else if constexpr (F == R::Welsch) return welsch_above_floor(e, k);
   else if constexpr (F == R::Tukey) return robust::tukey(e, k);
   else return robust::student(e, k);
 }
