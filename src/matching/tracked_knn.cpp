@@ -165,7 +165,11 @@ int TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const float
       ids_[i * k_ + j] = in_range ? t_ids[l][j] : -1;
       dists2_[i * k_ + j] = in_range ? t_d[l][j] : kInf;
     }
-    for (int j = 0; j < tracked_; ++j) t_d[l][j] = std::sqrt(t_d[l][j]);
+    int j = 0;
+#if defined(ROBICP_TRACKING_SSE)
+    for (; j + 4 <= tracked_; j += 4) _mm_storeu_ps(t_d[l] + j, _mm_sqrt_ps(_mm_loadu_ps(t_d[l] + j)));  // exactly rounded
+#endif
+    for (; j < tracked_; ++j) t_d[l][j] = std::sqrt(t_d[l][j]);
   }
   const int searched = count;
   count = 0;
