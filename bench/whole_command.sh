@@ -27,7 +27,7 @@ timed() {
   awk -v clock="$CLOCK" '{ printf "%d\n", 1000 * (clock == "cpu" ? $2 + $3 : $1) + 0.5 }' <<<"$t"
 }
 min() { printf '%s\n' "$@" | sort -n | head -1; }
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", a / (b > 0 ? b : 1) }'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / (b > 0 ? b : 1) }'; }
 
 echo "| pair | libpointmatcher | robicp -j1 | its reported stages | ratio | robicp -j2 | two-thread speed-up |"
 echo "|---|---:|---:|---:|---:|---:|---:|"
