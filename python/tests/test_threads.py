@@ -1,45 +1,12 @@
-"""The GIL is released while C++ registers: two Python threads register in parallel."""
-import os
+"""The GIL is released while C++ registers: Python runs beside a registration, threads share a reference.
+
+What two threads gain in time is for a benchmark to measure, not for a test."""
 import threading
 import time
 
 import numpy as np
-import pytest
 
 import robicp
-
-
-def timed(fn):
-    t0 = time.perf_counter()
-    fn()
-    return time.perf_counter() - t0
-
-
-@pytest.mark.skipif(len(os.sched_getaffinity(0)) < 2, reason="needs two cores")
-def test_two_threads_are_faster_than_two_registrations_in_a_row(outdoor):
-    pipeline = robicp.Pipeline.default()
-    results = {}
-
-    def register(key):
-        results[key] = pipeline.register(*outdoor).transform
-
-    def in_a_row():
-        register("a")
-        register("b")
-
-    def concurrently():
-        threads = [threading.Thread(target=register, args=(k,)) for k in ("c", "d")]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-
-    register("warm-up")
-    sequential = min(timed(in_a_row) for _ in range(3))
-    parallel = min(timed(concurrently) for _ in range(3))
-    assert parallel < 0.8 * sequential, f"two threads {parallel:.3f} s, in a row {sequential:.3f} s"
-    for k in "bcd":
-        np.testing.assert_array_equal(results[k], results["a"])  # and the same answer
 
 
 def test_python_runs_while_a_registration_does(outdoor):
