@@ -73,6 +73,18 @@ OutlierPair outlier_pair(const std::string& name, Index extra) {
   p.source = "pair:" + dir + "/ref.csv," + dir + "/read.csv," + dir + "/T.txt";
   return p;
 }
+
+// A tune of one small pair from starts 0.3 m / 10 deg off, on two threads, without a progress bar.
+tune::TuneOptions pair_tune(const std::string& source, const std::string& budget, const std::string& out) {
+  tune::TuneOptions o;
+  o.sources = {source};
+  o.budget = tune::parse_budget(budget);
+  o.out = test::fresh_path(out);
+  o.max_translation = 0.3, o.max_angle_deg = 10;
+  o.progress = false;
+  o.threads = 2;
+  return o;
+}
 }  // namespace
 
 TEST(TuneBudget, ParsesTimesAndCounts) {
@@ -158,13 +170,7 @@ TEST(Tune, InterruptedTuneResumesWithoutRepeatingRows) {
 
 TEST(Tune, GrossOutliersNeverRecommendL2AndConfigsRegister) {
   const OutlierPair p = outlier_pair("tune-outlier-pair", 2500);
-  tune::TuneOptions o;
-  o.sources = {p.source};
-  o.budget = tune::parse_budget("700");
-  o.out = test::fresh_path("tune-outliers");
-  o.max_translation = 0.3, o.max_angle_deg = 10;
-  o.progress = false;
-  o.threads = 2;
+  const tune::TuneOptions o = pair_tune(p.source, "700", "tune-outliers");
   const tune::TuneResult r = tune::run_tune(o, std::cerr);
   ASSERT_TRUE(r.complete);
   EXPECT_NE(r.ranking.best.filter, "L2");
@@ -185,13 +191,8 @@ TEST(Tune, GrossOutliersNeverRecommendL2AndConfigsRegister) {
 
 TEST(Tune, PairWithoutTransformScoredAgainstConsensus) {
   const OutlierPair p = outlier_pair("tune-clean-pair", 0);
-  tune::TuneOptions o;
-  o.sources = {p.source.substr(0, p.source.rfind(','))};  // pair:REF,READ
-  o.budget = tune::parse_budget("300");
-  o.out = test::fresh_path("tune-consensus");
-  o.max_translation = 0.3, o.max_angle_deg = 10;
-  o.progress = false;
-  o.threads = 2;
+  // pair:REF,READ
+  const tune::TuneOptions o = pair_tune(p.source.substr(0, p.source.rfind(',')), "300", "tune-consensus");
   const tune::TuneResult r = tune::run_tune(o, std::cerr);
   ASSERT_EQ(r.references.size(), 1u);
   EXPECT_TRUE(r.references[0].consensus);
