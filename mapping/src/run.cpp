@@ -120,6 +120,12 @@ void print_trajectory_error(const char* what, const TrajectoryError& e) {
   std::printf("%s: travelled %.1f m; end point %.3f m (%.2f %%), %.2f deg; relative error per %.0f m: %.2f %%, %.4f deg/m (%d segments)\n",
               what, e.length, e.end_translation, 100 * e.end_translation / std::max(e.length, 1e-9), e.end_rotation_deg,
               e.segment, e.rpe_translation_percent, e.rpe_rotation_deg_per_m, e.segments);
+  if (e.kitti.segments == 0) {
+    std::printf("%s: KITTI metric (100-800 m segments): n/a: trajectory shorter than 100 m\n", what);
+    return;
+  }
+  std::printf("%s: KITTI metric (100-800 m segments every 10 scans): %.2f %% translation, %.4f deg/m (%.2f deg/100 m) rotation (%d segments)\n",
+              what, e.kitti.translation_percent, e.kitti.rotation_deg_per_m, 100 * e.kitti.rotation_deg_per_m, e.kitti.segments);
 }
 
 }  // namespace robicp::mapping

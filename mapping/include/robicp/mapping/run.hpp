@@ -33,7 +33,7 @@ std::optional<TracedScan> run_map(MapOptions o);
 
 // The poses of a TUM trajectory file, in order.
 std::vector<Eigen::Isometry3d> read_trajectory(const std::string& tum_path);
-// One line: travelled length, end-point error and relative errors, prefixed by `what`.
+// Travelled length, end-point error and relative errors on one line, the KITTI metric on a second, prefixed by `what`.
 void print_trajectory_error(const char* what, const TrajectoryError& e);
 
 }  // namespace robicp::mapping
