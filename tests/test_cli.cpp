@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "robicp/datasets/kitti_sequence.hpp"
 #include "robicp/pipeline/presets.hpp"
 #include "robicp/util/transform_file.hpp"
 #include "support/test_support.hpp"
@@ -33,7 +34,7 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 }  // namespace
 
 TEST(Cli, HelpEverywhere) {
-  for (const char* sub : {"", "register ", "list ", "demo "}) {
+  for (const char* sub : {"", "register ", "list ", "demo ", "map ", "map-eval ", "export-kitti "}) {
     const CliRun r = run(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_TRUE(contains(r.out, "Usage")) << r.out;
@@ -151,4 +152,16 @@ TEST(Cli, TuneHelpAndBadSource) {
   const CliRun pair = run("tune pair:only-one --budget 100 --no-progress --out " + out + "-2");
   EXPECT_NE(pair.status, 0);
   EXPECT_TRUE(contains(pair.out, "pair:REF,READ")) << pair.out;
+}
+
+TEST(Cli, ExportKittiWritesAFolderAndNamesBadSequences) {
+  const std::string dir = test::temp_dir() + "/export_kitti";
+  const CliRun r = run("export-kitti sim:structured --scans 2 --no-progress --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(contains(r.out, "wrote 2 scans")) << r.out;
+  const study::KittiSequence seq(dir);
+  EXPECT_EQ(seq.size(), 2);
+  const CliRun bad = run("export-kitti sim:nowhere --out " + dir);
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_TRUE(contains(bad.out, "sim:semi-structured")) << bad.out;
 }

@@ -1,12 +1,17 @@
-// The KITTI odometry devkit's metric (mapping/trajectory.hpp) on straight trajectories with known drifts, against
+// The KITTI odometry devkit's metric (mapping/trajectory.hpp) and the KITTI folder export. The metric on straight trajectories with known drifts, against
 // closed forms: a segment of L m starting at pose i ends at the first pose past L m, so on poses 1 m apart it
 // spans L + 1 m, and there are ceil((D - L) / step) starts on a D m trajectory.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
+#include "robicp/datasets/kitti_sequence.hpp"
+#include "robicp/datasets/sim/simulated_dataset.hpp"
 #include "robicp/error.hpp"
+#include "robicp/mapping/export.hpp"
 #include "robicp/mapping/trajectory.hpp"
+#include "support/test_support.hpp"
 
 using namespace robicp;
 using namespace robicp::mapping;
@@ -87,4 +92,22 @@ TEST(KittiMetric, RelativeMotionsOnlyAndFilledInByEvaluate) {
   EXPECT_NEAR(a.translation_percent, c.translation_percent, 1e-9);
   EXPECT_THROW(evaluate_kitti(est, straight(599)), Error);
   EXPECT_THROW(evaluate_kitti(est, ref, 0), Error);
+}
+
+TEST(KittiExport, ReadsBackAsTheSameScansAndPosesRelativeToTheFirst) {
+  const auto sim = study::make_drive_dataset(study::Environment::SemiStructured, 1, study::SimOptions::small());
+  const std::string dir = test::temp_dir() + "/kitti_export";
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(write_kitti_folder(*sim, dir, 3), 3);
+  const study::KittiSequence back(dir);
+  ASSERT_EQ(back.size(), 3);
+  for (int i = 0; i < 3; ++i) {
+    const PointCloud a = sim->scan(i), b = back.scan(i);
+    ASSERT_EQ(a.size(), b.size()) << "scan " << i;
+    EXPECT_EQ((a.points - b.points).cwiseAbs().maxCoeff(), 0.f) << "scan " << i;  // float32 both ways
+    EXPECT_EQ(b.descriptor("intensity").cwiseAbs().maxCoeff(), 0.f);              // none in the simulator
+    const Eigen::Isometry3d relative = sim->pose(0).inverse() * sim->pose(i);
+    EXPECT_LT((back.pose(i).matrix() - relative.matrix()).cwiseAbs().maxCoeff(), 1e-12) << "pose " << i;
+  }
+  EXPECT_TRUE(back.pose(0).isApprox(Eigen::Isometry3d::Identity(), 1e-15));
 }

@@ -375,6 +375,48 @@ TEST(SimDataset, OverlapMatrixIsVisibilityAndFallsAlongTheWalk) {
   }
 }
 
+
+// ---- Driven sequences ----
+
+double polyline_length(const std::vector<Eigen::Vector2d>& w) {
+  double length = 0;
+  for (size_t i = 0; i + 1 < w.size(); ++i) length += (w[i + 1] - w[i]).norm();
+  return length;
+}
+
+TEST(SimDrive, RoundedCornersAndFigureEightHaveTheirClosedFormLengths) {
+  // A 10 m square from mid-side with 2 m arcs: 40 m less 8 r of cut sides plus a full circle of arcs.
+  const std::vector<Eigen::Vector2d> square = {{0, -5}, {5, -5}, {5, 5}, {-5, 5}, {-5, -5}, {0, -5}};
+  const auto rounded = round_corners(square, 2, 0.01);
+  EXPECT_NEAR(polyline_length(rounded), 40 - 8 * 2 + 2 * M_PI * 2, 1e-3);
+  for (const auto& p : rounded) EXPECT_LE(p.cwiseAbs().maxCoeff(), 5 + 1e-9);
+  const auto eight = figure_eight({1, 2}, 14, 3, 0.01);
+  EXPECT_NEAR(polyline_length(eight), 3 * 2 * M_PI * 14, 1e-2);
+  EXPECT_LT((eight.back() - Eigen::Vector2d(1, 2)).norm(), 1e-9);
+  EXPECT_NEAR(eight[eight.size() / 6].y(), 2 + 28, 0.1);  // half-way round the first circle: its top, north
+  EXPECT_NEAR(eight[eight.size() / 2].y(), 2 - 28, 0.1);  // and of the second: its bottom, south
+}
+
+TEST(SimDrive, DrivesAreClosedSmoothLongAndClearOfTheScene) {
+  for (Environment env : kEnvironments) {
+    const auto ds = make_drive_dataset(env, 1, SimOptions::small());
+    EXPECT_EQ(ds->name(), std::string("sim-") + to_string(env) + "-drive");
+    double length = 0;
+    for (int i = 1; i < ds->size(); ++i) {
+      const Eigen::Isometry3d step = ds->pose(i - 1).inverse() * ds->pose(i);
+      const double horizontal = (ds->pose(i).translation() - ds->pose(i - 1).translation()).head<2>().norm();
+      EXPECT_NEAR(horizontal, 0.5, 0.02) << to_string(env) << " pose " << i;
+      EXPECT_LT(Eigen::AngleAxisd(step.linear()).angle(), 0.4) << to_string(env) << " pose " << i;  // turns, no jumps
+      EXPECT_GT(ds->scene().distance(ds->pose(i).translation()), 0.5) << to_string(env) << " pose " << i;
+      length += horizontal;
+    }
+    EXPECT_GT(length, 250) << to_string(env);
+    EXPECT_LT(length, 400) << to_string(env);
+    EXPECT_LT((ds->pose(0).translation() - ds->pose(ds->size() - 1).translation()).norm(), 0.2) << to_string(env);
+  }
+  EXPECT_THROW(make_drive_dataset(Environment::Unknown, 1), Error);
+}
+
 }  // namespace
 }  // namespace robicp::study::sim
 

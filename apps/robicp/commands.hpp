@@ -13,6 +13,8 @@ void add_tune_command(CLI::App& app);
 void add_cluster_commands(CLI::App& study);
 // `map`, `map-eval`, `map-plot`.
 void add_map_commands(CLI::App& app);
+// `export-kitti`: any sequence as a KITTI odometry folder.
+void add_export_command(CLI::App& app);
 // `demo`: the simulated first run, nothing needed from outside the repository.
 void add_demo_command(CLI::App& app);
 }  // namespace robicp::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   robicp::cli::add_report_command(app);
   robicp::cli::add_tune_command(app);
   robicp::cli::add_map_commands(app);
+  robicp::cli::add_export_command(app);
   robicp::cli::add_demo_command(app);
   try {
     app.parse(argc, argv);

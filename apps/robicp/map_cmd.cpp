@@ -32,7 +32,7 @@ void add_map_commands(CLI::App& app) {
   auto o = std::make_shared<mapping::MapOptions>();
   auto v = std::make_shared<MapView>();
   CLI::App* map = app.add_subcommand("map", "Scan-to-map ICP mapping along a sequence with a moving-window map");
-  map->add_option("--sequence", o->sequence, "sim:route, eth:DIR, kitti:DIR (velodyne/, poses.txt, calib.txt), list:POSEFILE")->required();
+  map->add_option("--sequence", o->sequence, "sim:route, sim:structured, sim:semi-structured, sim:unstructured (drives), eth:DIR, kitti:DIR (velodyne/, poses.txt, calib.txt), list:POSEFILE")->required();
   map->add_option("--config", o->config, "pipeline YAML (default: Table II's stages with Cauchy MAD 0.8, the reading thinned to 30 % first)")->check(CLI::ExistingFile);
   map->add_option("--filter", o->filter, "outlier filter of the paper instead of the config's (e.g. \"Var. Trim.\")");
   map->add_option("--param", o->parameter, "its parameter (k, lambda, ratio, distance)")->capture_default_str();
@@ -61,7 +61,7 @@ void add_map_commands(CLI::App& app) {
 
   auto e = std::make_shared<std::pair<std::string, std::string>>();
   auto seg = std::make_shared<double>(10);
-  CLI::App* ev = app.add_subcommand("map-eval", "End-point and relative pose error of a trajectory against a reference (TUM files)");
+  CLI::App* ev = app.add_subcommand("map-eval", "End-point, relative pose error and KITTI metric of a trajectory against a reference (TUM files)");
   ev->add_option("trajectory", e->first, "estimated trajectory (TUM)")->required()->check(CLI::ExistingFile);
   ev->add_option("reference", e->second, "reference trajectory (TUM), same scans")->required()->check(CLI::ExistingFile);
   ev->add_option("--segment", *seg, "segment length of the relative error (m)")->capture_default_str();

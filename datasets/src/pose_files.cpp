@@ -121,4 +121,13 @@ void write_tum_poses(const std::string& path, const std::vector<PoseEntry>& pose
   if (std::fclose(f) != 0) throw robicp::FileError(path, "", "cannot write the trajectory (disk full?)");
 }
 
+void write_kitti_poses(const std::string& path, const std::vector<Eigen::Isometry3d>& poses) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw robicp::FileError(path, "", "cannot write the poses");
+  for (const Eigen::Isometry3d& T : poses)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) std::fprintf(f, "%.17g%c", T.matrix()(r, c), r == 2 && c == 3 ? '\n' : ' ');
+  if (std::fclose(f) != 0) throw robicp::FileError(path, "", "cannot write the poses (disk full?)");
+}
+
 }  // namespace robicp::study

@@ -2,6 +2,7 @@
 // with arcades all round and a gallery above, a ring of corridors around it, doors into rooms.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "robicp/datasets/sim/environments.hpp"
 #include "robicp/datasets/sim/shapes.hpp"
@@ -128,13 +129,14 @@ bool near_pillar_line(const Layout& l, const Eigen::Vector2d& p) {
          std::abs(p.y() - l.width) < 1.2;
 }
 
-// Free-standing things in the hall and corridors, kept off the walk.
-void add_furniture(Scene& s, const Layout& l, const std::vector<Eigen::Vector2d>& path, Rng& rng) {
+// Free-standing things in the hall and corridors, kept off the walk and the drive.
+void add_furniture(Scene& s, const Layout& l, const std::vector<Eigen::Vector2d>& path,
+                   const std::vector<Eigen::Vector2d>& drive, Rng& rng) {
   const int items = 6 + static_cast<int>(rng.uniform(0, 5));
   for (int placed = 0, tries = 0; placed < items && tries < 200; ++tries) {
     const double m = l.corridor - 0.8;  // margin off the outer walls
     const Eigen::Vector2d p = uniform_point(rng, -m, l.length + m, -m, l.width + m);
-    if (distance_to_path(p, path) < 1.8 || near_pillar_line(l, p)) continue;
+    if (clearance(p, path, drive) < 1.8 || near_pillar_line(l, p)) continue;
     const double yaw = rng.uniform(0, kPi);
     const double kind = rng.uniform();
     if (kind < 0.35) add_block(s, Vec3(p.x(), p.y(), 0), Vec3(2.0, 0.08, 1.9), yaw);   // display board
@@ -145,9 +147,20 @@ void add_furniture(Scene& s, const Layout& l, const std::vector<Eigen::Vector2d>
   }
 }
 
-}  // namespace
+// Twice: round the ring of corridors counter-clockwise from the middle of the west one, then across the hall
+// through the middle of both end arcades and round the north half; the corners turned about the hall's pillars.
+std::vector<Eigen::Vector2d> ring_drive(const Layout& l) {
+  const double c = l.corridor, w = -c / 2, e = l.length + c / 2, s = -c / 2, n = l.width + c / 2, mid = l.width / 2;
+  std::vector<Eigen::Vector2d> corners = {{w, mid}};
+  for (int lap = 0; lap < 2; ++lap)
+    for (const Eigen::Vector2d& p : std::vector<Eigen::Vector2d>{{w, s}, {e, s}, {e, n}, {w, n}, {w, mid}, {e, mid}, {e, n}, {w, n}})
+      corners.push_back(p);
+  corners.push_back({w, mid});
+  return round_corners(corners, c / 2);
+}
 
-World make_building(std::uint64_t seed, int scans) {
+// The study's walk of `scans` poses or, given a drive spacing, the drive with poses that far apart.
+World building(std::uint64_t seed, int scans, std::optional<double> drive_spacing) {
   Rng rng(derive_seed(seed, 0xB17D));
   const Layout l = random_layout(rng);
   const double c = l.corridor;
@@ -164,10 +177,18 @@ World make_building(std::uint64_t seed, int scans) {
   const double mid = l.width / 2, out = l.width + c / 2;
   const std::vector<Eigen::Vector2d> path = {{1.5, mid}, {l.length + c / 2, mid}, {l.length + c / 2, out},
                                              {-c / 2, out}, {-c / 2, mid}};
-  add_furniture(world.scene, l, path, rng);
+  const std::vector<Eigen::Vector2d> drive = drive_spacing ? ring_drive(l) : std::vector<Eigen::Vector2d>{};
+  add_furniture(world.scene, l, path, drive, rng);
   world.scene.build();
-  world.path = walk(path, scans, 1.1, [](double, double) { return 0.0; }, 0.5, 0.02, rng);
+  const auto flat = [](double, double) { return 0.0; };
+  world.path = drive.empty() ? walk(path, scans, 1.1, flat, 0.5, 0.02, rng) : drive_poses(drive, *drive_spacing, 1.1, flat, rng);
   return world;
 }
+
+}  // namespace
+
+World make_building(std::uint64_t seed, int scans) { return building(seed, scans, std::nullopt); }
+
+World drive_building(std::uint64_t seed, double spacing) { return building(seed, 0, spacing); }
 
 }  // namespace robicp::study::sim

@@ -1,6 +1,7 @@
 // Unstructured environment: a mixed forest like ETH's Wood Summer. Uneven ground, dense tapered
 // trunks with branches and leaf masses, undergrowth, saplings and fallen logs, a winding trail.
 #include <cmath>
+#include <optional>
 
 #include "robicp/datasets/sim/environments.hpp"
 
@@ -45,13 +46,13 @@ void add_tree(Scene& s, const Vec3& foot, Rng& rng) {
   }
 }
 
-// Trees by dart throwing: at least `spacing` apart and `clearance` off the trail.
-std::vector<Eigen::Vector2d> tree_sites(const std::vector<Eigen::Vector2d>& trail, int count, double spacing,
-                                        double clearance, Rng& rng) {
+// Trees by dart throwing: at least `spacing` apart and `keep_off` the trail and the drive.
+std::vector<Eigen::Vector2d> tree_sites(const std::vector<Eigen::Vector2d>& trail, const std::vector<Eigen::Vector2d>& drive,
+                                        int count, double spacing, double keep_off, Rng& rng) {
   std::vector<Eigen::Vector2d> sites;
   for (int tries = 0; static_cast<int>(sites.size()) < count && tries < 50 * count; ++tries) {
     const Eigen::Vector2d p = uniform_point(rng, -kHalf + 1, kHalf - 1, -kHalf + 1, kHalf - 1);
-    if (distance_to_path(p, trail) < clearance) continue;
+    if (clearance(p, trail, drive) < keep_off) continue;
     bool free = true;
     for (const auto& q : sites) free = free && (p - q).squaredNorm() > spacing * spacing;
     if (free) sites.push_back(p);
@@ -59,13 +60,14 @@ std::vector<Eigen::Vector2d> tree_sites(const std::vector<Eigen::Vector2d>& trai
   return sites;
 }
 
-// Bushes, saplings, stumps and fallen logs between the trees, none on the trail.
-void add_undergrowth(Scene& s, const HeightField& g, const std::vector<Eigen::Vector2d>& trail, Rng& rng) {
+// Bushes, saplings, stumps and fallen logs between the trees, none on the trail or the drive.
+void add_undergrowth(Scene& s, const HeightField& g, const std::vector<Eigen::Vector2d>& trail,
+                     const std::vector<Eigen::Vector2d>& drive, Rng& rng) {
   auto ground = [&](const Eigen::Vector2d& p) { return Vec3(p.x(), p.y(), g.height(p.x(), p.y())); };
-  auto site = [&](double clearance) {
+  auto site = [&](double keep_off) {
     for (;;) {
       const Eigen::Vector2d p = uniform_point(rng, -kHalf + 1, kHalf - 1, -kHalf + 1, kHalf - 1);
-      if (distance_to_path(p, trail) > clearance) return p;
+      if (clearance(p, trail, drive) > keep_off) return p;
     }
   };
   for (int i = 0; i < 250; ++i) {  // shrubs
@@ -87,16 +89,16 @@ void add_undergrowth(Scene& s, const HeightField& g, const std::vector<Eigen::Ve
   for (int i = 0; i < 25; ++i) {  // fallen logs
     const Eigen::Vector2d a = site(2.0), dir = direction(rng.uniform(0, 2 * kPi), 0).head<2>();
     const Eigen::Vector2d b = a + rng.uniform(3, 8) * dir;
-    if (distance_to_path(0.5 * (a + b), trail) < 2 || distance_to_path(b, trail) < 2) continue;
+    if (clearance(0.5 * (a + b), trail, drive) < 2 || clearance(b, trail, drive) < 2) continue;
     const double r = rng.uniform(0.1, 0.3);
     const Vec3 lift(0, 0, r - 0.1);  // resting on the ground, slightly sunk
     s.add(std::make_unique<Frustum>(Frustum::cylinder(ground(a) + lift, ground(b) + lift, r)));
   }
 }
 
-}  // namespace
 
-World make_forest(std::uint64_t seed, int scans) {
+// The study's walk of `scans` poses or, given a drive spacing, the drive with poses that far apart.
+World forest(std::uint64_t seed, int scans, std::optional<double> drive_spacing) {
   Rng rng(derive_seed(seed, 0xF0E5));
   World world;
   auto floor = forest_floor(rng);
@@ -105,12 +107,20 @@ World make_forest(std::uint64_t seed, int scans) {
   // A winding trail from south-west to north-east.
   std::vector<Eigen::Vector2d> trail;
   for (int k = 0; k <= 6; ++k) trail.emplace_back(-18 + 6 * k, -9 + 3 * k + rng.uniform(-3, 3));
-  for (const auto& p : tree_sites(trail, 800, 1.6, 1.5, rng))
+  const std::vector<Eigen::Vector2d> drive = drive_spacing ? figure_eight({0, 0}, 14, 3) : std::vector<Eigen::Vector2d>{};
+  for (const auto& p : tree_sites(trail, drive, 800, 1.6, 1.5, rng))
     add_tree(world.scene, Vec3(p.x(), p.y(), g.height(p.x(), p.y())), rng);
-  add_undergrowth(world.scene, g, trail, rng);
+  add_undergrowth(world.scene, g, trail, drive, rng);
   world.scene.build();
-  world.path = walk(trail, scans, 1.1, [&](double x, double y) { return g.height(x, y); }, 0.5, 0.05, rng);
+  const auto ground = [&](double x, double y) { return g.height(x, y); };
+  world.path = drive.empty() ? walk(trail, scans, 1.1, ground, 0.5, 0.05, rng) : drive_poses(drive, *drive_spacing, 1.1, ground, rng);
   return world;
 }
+
+}  // namespace
+
+World make_forest(std::uint64_t seed, int scans) { return forest(seed, scans, std::nullopt); }
+
+World drive_forest(std::uint64_t seed, double spacing) { return forest(seed, 0, spacing); }
 
 }  // namespace robicp::study::sim

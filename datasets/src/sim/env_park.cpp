@@ -2,6 +2,7 @@
 // (platform, pillars, railings, conical roof), benches, lamp posts, sparse trees, hedges and the
 // corner of a building.
 #include <cmath>
+#include <optional>
 
 #include "robicp/datasets/sim/environments.hpp"
 #include "robicp/datasets/sim/shapes.hpp"
@@ -81,9 +82,9 @@ void add_building_corner(Scene& s, const Eigen::Vector2d& corner, double ground,
   add_block(s, Vec3(corner.x() + 12, corner.y() + 2.2, ground - 0.3), Vec3(18, 1.0, 1.4));  // hedge
 }
 
-}  // namespace
 
-World make_park(std::uint64_t seed, int scans) {
+// The study's walk of `scans` poses or, given a drive spacing, the drive with poses that far apart.
+World park(std::uint64_t seed, int scans, std::optional<double> drive_spacing) {
   Rng rng(derive_seed(seed, 0x9A4C));
   World world;
   auto terrain = lawn(rng);
@@ -92,13 +93,14 @@ World make_park(std::uint64_t seed, int scans) {
   const double z0 = ground.height(0, 0), platform = add_gazebo(world.scene, z0, rng);
   // From the west lawn through the gazebo's two entrances, then round it, the building in view.
   const std::vector<Eigen::Vector2d> path = {{-14, 2}, {-6, 0}, {6, 0}, {12, 4}, {12, 11}, {4, 14}, {-6, 12}, {-12, 6}};
+  const std::vector<Eigen::Vector2d> drive = drive_spacing ? figure_eight({0, 0}, 14, 3) : std::vector<Eigen::Vector2d>{};
   const Eigen::Vector2d corner = uniform_point(rng, 18, 22, -6, -4);
   add_building_corner(world.scene, corner, ground.height(corner.x(), corner.y()), rng);
   // Benches beside the walk facing it, lamp posts across from them, trees further off.
   for (size_t i : {0, 2, 4, 5, 6}) {
     const Eigen::Vector2d u = (path[i + 1] - path[i]).normalized(), right(u.y(), -u.x());
     const Eigen::Vector2d bench = 0.5 * (path[i] + path[i + 1]) + 2.2 * right, lamp = path[i] - 1.8 * right;
-    auto free = [&](const Eigen::Vector2d& p) { return p.norm() > 5 && distance_to_path(p, path) > 1.5; };
+    auto free = [&](const Eigen::Vector2d& p) { return p.norm() > 5 && clearance(p, path, drive) > 1.5; };
     if (free(bench)) add_bench(world.scene, Vec3(bench.x(), bench.y(), ground.height(bench.x(), bench.y())),
                                std::atan2(u.y(), u.x()));
     if (free(lamp)) add_lamp(world.scene, Vec3(lamp.x(), lamp.y(), ground.height(lamp.x(), lamp.y())));
@@ -106,21 +108,27 @@ World make_park(std::uint64_t seed, int scans) {
   for (int placed = 0, tries = 0; placed < 90 && tries < 8000; ++tries) {  // ETH's park is lined with trees
     const Eigen::Vector2d p = uniform_point(rng, -kHalf + 8, kHalf - 8, -kHalf + 8, kHalf - 8);
     const bool in_building = p.x() > corner.x() - 5 && p.y() < corner.y() + 5;
-    if (distance_to_path(p, path) < 4 || p.norm() < 8 || in_building) continue;
+    if (clearance(p, path, drive) < 4 || p.norm() < 8 || in_building) continue;
     add_park_tree(world.scene, Vec3(p.x(), p.y(), ground.height(p.x(), p.y())), rng);
     ++placed;
   }
   for (int placed = 0; placed < 60;) {  // shrubs
     const Eigen::Vector2d p = uniform_point(rng, -30, 30, -25, 35);
-    if (distance_to_path(p, path) < 2.5 || p.norm() < 6 || (p.x() > corner.x() - 1 && p.y() < corner.y() + 3)) continue;
+    if (clearance(p, path, drive) < 2.5 || p.norm() < 6 || (p.x() > corner.x() - 1 && p.y() < corner.y() + 3)) continue;
     world.scene.emplace<Sphere>(Vec3(p.x(), p.y(), ground.height(p.x(), p.y()) - 0.2), rng.uniform(0.5, 1.2));
     ++placed;
   }
   world.scene.build();
   // The scanner stands on the lawn, or on the gazebo's platform when inside it.
   auto floor = [&](double x, double y) { return std::hypot(x, y) < platform ? z0 + 0.3 : ground.height(x, y); };
-  world.path = walk(path, scans, 1.1, floor, 0.5, 0.03, rng);
+  world.path = drive.empty() ? walk(path, scans, 1.1, floor, 0.5, 0.03, rng) : drive_poses(drive, *drive_spacing, 1.1, floor, rng);
   return world;
 }
+
+}  // namespace
+
+World make_park(std::uint64_t seed, int scans) { return park(seed, scans, std::nullopt); }
+
+World drive_park(std::uint64_t seed, double spacing) { return park(seed, 0, spacing); }
 
 }  // namespace robicp::study::sim

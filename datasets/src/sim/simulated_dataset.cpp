@@ -88,4 +88,11 @@ std::unique_ptr<SimulatedDataset> make_route_dataset(std::uint64_t seed, SimOpti
                                             seed, options);
 }
 
+std::unique_ptr<SimulatedDataset> make_drive_dataset(Environment environment, std::uint64_t seed, SimOptions options) {
+  sim::World world = sim::make_drive(environment, seed);
+  options.scans = static_cast<int>(world.path.size());
+  return std::make_unique<SimulatedDataset>(std::move(world), std::string("sim-") + to_string(environment) + "-drive",
+                                            environment, seed, options);
+}
+
 }  // namespace robicp::study

@@ -29,5 +29,7 @@ std::vector<PoseEntry> read_poses(const std::string& path, PoseFormat format = P
 // TUM trajectory (timestamp tx ty tz qx qy qz qw, 17 significant digits: reads back to the same doubles up to
 // the quaternion's rounding). Throws FileError if the file cannot be written.
 void write_tum_poses(const std::string& path, const std::vector<PoseEntry>& poses);
+// KITTI poses (the 3x4 matrix [R | t] row-major a line, 17 significant digits). Throws FileError likewise.
+void write_kitti_poses(const std::string& path, const std::vector<Eigen::Isometry3d>& poses);
 
 }  // namespace robicp::study

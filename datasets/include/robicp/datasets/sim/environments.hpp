@@ -29,6 +29,31 @@ World make_route(std::uint64_t seed, int scans);
 // Dispatches on the type; throws robicp::Error for Environment::Unknown or scans < 1.
 World make_world(Environment environment, std::uint64_t seed, int scans);
 
+// Driven sequences: the same environments (their scenes kept clear of the drive too, so they differ from the
+// walk's), a robot driving a smooth closed course through them with poses `spacing` m apart.
+// The building: twice round the ring of corridors, then across the hall and round the north half.
+World drive_building(std::uint64_t seed, double spacing);
+// The park: a figure eight of 14 m circles through the gazebo, three circles (north, south, north).
+World drive_park(std::uint64_t seed, double spacing);
+// The forest: the same figure eight through the trees.
+World drive_forest(std::uint64_t seed, double spacing);
+// Dispatches on the type; throws robicp::Error for Environment::Unknown.
+World make_drive(Environment environment, std::uint64_t seed, double spacing = 0.5);
+
+// The polyline with each interior corner replaced by a circular arc of `radius` tangent to both sides,
+// sampled about every `step` m (a robot turns gradually). The sides must be longer than the arcs' cuts.
+std::vector<Eigen::Vector2d> round_corners(const std::vector<Eigen::Vector2d>& waypoints, double radius, double step = 0.1);
+// `circles` circles of `radius` alternately north (counter-clockwise) and south (clockwise) of `centre`,
+// starting and ending there heading +x: a closed, smooth figure eight.
+std::vector<Eigen::Vector2d> figure_eight(const Eigen::Vector2d& centre, double radius, int circles, double step = 0.1);
+// Scanner poses about `spacing` m apart along `drive`, `height` above `ground`, facing along it with 0.02 rad of
+// yaw and 0.01 rad of tilt jitter.
+std::vector<Eigen::Isometry3d> drive_poses(const std::vector<Eigen::Vector2d>& drive, double spacing, double height,
+                                           const std::function<double(double, double)>& ground, Rng& rng);
+// Distance in plan view from p to the nearer of the walk and the drive (empty for the walk's own world).
+double clearance(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& walk_path,
+                 const std::vector<Eigen::Vector2d>& drive);
+
 // `n` poses evenly spaced by arc length along the plan-view polyline `waypoints`, `height` above
 // `ground(x, y)`, facing along the walk give or take `yaw_jitter` (rad), tilted by up to `tilt` (rad)
 // about a random horizontal axis (a tripod or robot on uneven ground).

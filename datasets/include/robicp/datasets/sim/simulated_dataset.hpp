@@ -58,5 +58,8 @@ std::unique_ptr<SimulatedDataset> make_simulated_dataset(Environment environment
                                                          SimOptions options = {});
 // The paper's indoor-outdoor mapping route (sim::make_route) as a sequence of scans with poses.
 std::unique_ptr<SimulatedDataset> make_route_dataset(std::uint64_t seed, SimOptions options = SimOptions::route());
+// A driven sequence through an environment (sim::make_drive, poses 0.5 m apart), named "sim-structured-drive" etc.;
+// options.scans is ignored (the drive's length sets the count). Throws robicp::Error for Environment::Unknown.
+std::unique_ptr<SimulatedDataset> make_drive_dataset(Environment environment, std::uint64_t seed, SimOptions options = {});
 
 }  // namespace robicp::study
