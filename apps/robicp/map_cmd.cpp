@@ -33,6 +33,8 @@ void add_map_commands(CLI::App& app) {
   auto v = std::make_shared<MapView>();
   CLI::App* map = app.add_subcommand("map", "Scan-to-map ICP mapping along a sequence with a moving-window map");
   map->add_option("--sequence", o->sequence, "sim:route, eth:DIR, kitti:DIR (velodyne/, poses.txt, calib.txt), list:POSEFILE")->required();
+  map->add_option("--preset", o->preset, "paper (the paper's pipeline) or odometry (streaming: voxel grid, adaptive gate, deskewing)")
+      ->capture_default_str()->check(CLI::IsMember({"paper", "odometry"}));
   map->add_option("--config", o->config, "pipeline YAML (default: Table II's stages with Cauchy MAD 0.8, the reading thinned to 30 % first)")->check(CLI::ExistingFile);
   map->add_option("--filter", o->filter, "outlier filter of the paper instead of the config's (e.g. \"Var. Trim.\")");
   map->add_option("--param", o->parameter, "its parameter (k, lambda, ratio, distance)")->capture_default_str();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "robicp/error.hpp"
+#include "robicp/mapping/deskew.hpp"
 #include "robicp/util/random.hpp"
 
 namespace robicp::mapping {
@@ -30,6 +31,18 @@ PointCloud for_map(const Pipeline& p, PointCloud scan, std::uint64_t seed) {
 Mapper::Mapper(Pipeline pipeline, MapperOptions options)
     : icp_(std::move(pipeline)), options_(options), map_(options.window, derive_seed(options.seed, 7)) {
   icp_.set_threads(options.threads);
+  if (options_.gate) gate_.emplace(*options_.gate);
+}
+
+// The scan with its sweep's motion undone, when it has per-point times and two poses give a motion.
+PointCloud Mapper::motion_compensated(const PointCloud& scan, ScanRecord& r) const {
+  const size_t n = records_.size();
+  const std::string field = options_.deskew ? time_descriptor(scan) : "";
+  if (field.empty() || n < 2) return scan;
+  PointCloud out = scan;
+  deskew(out, field, records_[n - 2].pose.inverse() * records_[n - 1].pose);
+  r.deskewed = true;
+  return out;
 }
 
 Eigen::Isometry3d Mapper::predict() const {
@@ -69,11 +82,13 @@ const ScanRecord& Mapper::add(const PointCloud& scan, const Eigen::Isometry3d& p
   r.prior = rigid(prior);
   r.pose = r.prior;
   const std::uint64_t seed = derive_seed(options_.seed, static_cast<std::uint64_t>(r.index));
-  const PointCloud reading = icp_.filter_reading(scan, derive_seed(seed, 2));
-  PointCloud map_part = reading.has_normals() ? reading : for_map(icp_.pipeline(), scan, derive_seed(seed, 1));
+  const PointCloud compensated = motion_compensated(scan, r);
+  const PointCloud reading = icp_.filter_reading(compensated, derive_seed(seed, 2));
+  PointCloud map_part = reading.has_normals() ? reading : for_map(icp_.pipeline(), compensated, derive_seed(seed, 1));
   if (map_.empty()) {
     r.status = "first";
   } else {
+    if (gate_) icp_.set_max_distance(r.gate = gate_->distance());
     const auto reference = icp_.index_reference(map_.cloud());
     const Result res = align(reading, *reference, r);
     r.iterations = res.iterations;
@@ -89,6 +104,7 @@ const ScanRecord& Mapper::add(const PointCloud& scan, const Eigen::Isometry3d& p
       r.message = "moved " + std::to_string(moved) + " m, " + std::to_string(turned) + " deg from the prior";
     } else if (res.ok()) {
       r.pose = rigid(res.transform);
+      if (gate_) gate_->update(r.prior, r.pose);
     }
   }
   if (r.status != "failed" && r.status != "rejected") {

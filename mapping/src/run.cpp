@@ -9,6 +9,7 @@
 #include "robicp/error.hpp"
 #include "robicp/io/io.hpp"
 #include "robicp/mapping/defaults.hpp"
+#include "robicp/mapping/odometry_preset.hpp"
 #include "robicp/mapping/plot.hpp"
 #include "robicp/mapping/sequence.hpp"
 #include "robicp/pipeline/config.hpp"
@@ -20,8 +21,13 @@ namespace robicp::mapping {
 namespace {
 constexpr double kScanPeriod = 0.1;  // timestamps of sequences without any: 10 Hz
 
+bool odometry_preset(const MapOptions& o) {
+  if (o.preset != "paper" && o.preset != "odometry") throw Error("--preset '" + o.preset + "': expected paper or odometry");
+  return o.preset == "odometry";
+}
+
 Pipeline make_pipeline(const MapOptions& o) {
-  Pipeline p = o.config.empty() ? default_mapping_pipeline() : load_pipeline(o.config);
+  Pipeline p = !o.config.empty() ? load_pipeline(o.config) : odometry_preset(o) ? odometry_pipeline() : default_mapping_pipeline();
   if (!o.filter.empty()) {
     const PaperFilter f = paper_filter(o.filter, o.parameter);
     p.outlier_filters = {registries().outlier_filters.create(f.module, f.params)};
@@ -37,10 +43,10 @@ void write_tum(const std::string& path, const std::vector<Eigen::Isometry3d>& po
 
 void write_records(const std::string& path, const std::vector<ScanRecord>& records) {
   std::ofstream f(path);
-  f << "scan,status,iterations,degenerate,seconds,reading_points,map_points,message\n";
+  f << "scan,status,iterations,degenerate,seconds,reading_points,map_points,gate,message\n";
   for (const auto& r : records)
     f << r.index << "," << r.status << "," << r.iterations << "," << r.degenerate << "," << r.seconds << ","
-      << r.reading_points << "," << r.map_points << ",\"" << r.message << "\"\n";
+      << r.reading_points << "," << r.map_points << "," << r.gate << ",\"" << r.message << "\"\n";
   if (!f.flush()) throw FileError(path, "", "cannot write");
 }
 
@@ -67,6 +73,14 @@ void map_scans(const study::Dataset& seq, int n, const std::vector<Eigen::Isomet
   if (progress) bar.finish();
 }
 
+// The farthest point of a scan from its sensor (m): the reach the adaptive gate's rotation term uses.
+double scan_reach(const PointCloud& scan) {
+  double reach = 0;
+  for (Index i = 0; i < scan.size(); ++i)
+    if (scan.points.col(i).allFinite()) reach = std::max(reach, static_cast<double>(scan.points.col(i).norm()));
+  return reach;
+}
+
 void print_summary(const Mapper& mapper, int n, const std::string& name) {
   std::vector<double> times;
   for (const auto& r : mapper.records()) times.push_back(r.seconds);
@@ -86,6 +100,7 @@ std::optional<TracedScan> run_map(MapOptions o) {
   if (o.offline) o.mapper.window = {0, 0, o.mapper.window.max_density, o.mapper.window.cell};
   o.mapper.seed = o.seed;
   const std::vector<Eigen::Isometry3d> odometry = read_odometry(o, n);
+  if (odometry_preset(o)) o.mapper = odometry_mapper_options(o.mapper, scan_reach(seq->scan(0)));
   Mapper mapper(make_pipeline(o), o.mapper);
   std::vector<Eigen::Isometry3d> truth;
   map_scans(*seq, n, odometry, o.progress, mapper, truth);

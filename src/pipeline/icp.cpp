@@ -366,4 +366,9 @@ Result Icp::operator()(const PointCloud& reading, const PointCloud& reference, c
 
 void Icp::set_threads(int threads) { threads_ = threads <= 0 ? hardware_threads() : threads; }
 
+void Icp::set_max_distance(double max_dist) {
+  if (!(max_dist > 0)) throw Error("matcher maxDist must be > 0, got " + std::to_string(max_dist));
+  pipeline_.matcher.max_dist = static_cast<float>(max_dist);
+}
+
 }  // namespace robicp

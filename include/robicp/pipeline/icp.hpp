@@ -86,6 +86,9 @@ class Icp {
   // the filters and of the loop in fixed chunks. The results are the same bits for every thread count.
   void set_threads(int threads);
   int threads() const { return threads_; }
+  // The matcher's maximum distance (m) of the registrations that follow: a gate adapted between calls (the
+  // mapper's adaptive gate). Not thread-safe with align.
+  void set_max_distance(double max_dist);
 
   // Stage 1 on the reference, then the kd-tree. Throws robicp::Error if the minimizer needs normals that
   // the reference filters do not produce, or the filtered reference is empty.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "robicp/mapping/adaptive_gate.hpp"
 #include "robicp/mapping/local_map.hpp"
 #include "robicp/pipeline/icp.hpp"
 #include "robicp/pipeline/trace.hpp"
@@ -24,6 +25,10 @@ struct MapperOptions {
   std::uint64_t seed = 1;
   int threads = 1;  // of each scan's registration (Icp::set_threads; 0: every core): the same map for any count
   int trace_scan = -1;  // the scan whose registration is recorded iteration by iteration (Mapper::traced)
+  // The matcher's maxDist from how wrong the prior has been (AdaptiveGate) instead of the pipeline's.
+  std::optional<GateOptions> gate;
+  // Motion-compensate each scan that has per-point times (deskew.hpp) with the last motion, before filtering.
+  bool deskew = false;
 };
 
 // One scan's registration onto the map, recorded (MapperOptions::trace_scan): for `map --view`.
@@ -41,6 +46,8 @@ struct ScanRecord {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();   // scanner -> world, after registration
   Eigen::Isometry3d prior = Eigen::Isometry3d::Identity();  // where the prior put it
   int iterations = 0;
+  double gate = 0;           // the matcher's maxDist of this registration (m; 0: the pipeline's)
+  bool deskewed = false;
   std::string status;        // converged, max-iterations, failed, rejected (moved too far), first
   bool degenerate = false;
   std::string message;       // the registration's (why it failed, what was degenerate)
@@ -69,8 +76,10 @@ class Mapper {
 
  private:
   Result align(const PointCloud& reading, const Reference& reference, const ScanRecord& r);
+  PointCloud motion_compensated(const PointCloud& scan, ScanRecord& r) const;
   Icp icp_;
   MapperOptions options_;
+  std::optional<AdaptiveGate> gate_;
   LocalMap map_;
   std::vector<ScanRecord> records_;
   std::optional<TracedScan> traced_;

@@ -14,7 +14,8 @@ namespace robicp::mapping {
 
 struct MapOptions {
   std::string sequence;  // open_sequence()'s spec
-  std::string config;    // pipeline YAML; empty: default_mapping_pipeline()
+  std::string preset = "paper";  // "paper" (default_mapping_pipeline) or "odometry" (odometry_preset.hpp)
+  std::string config;    // pipeline YAML; empty: the preset's
   std::string filter;    // a Table III filter by name (paper_filter()) replacing the pipeline's outlier stage
   double parameter = 1;  // that filter's parameter
   std::string odometry;  // TUM poses to take each prior from; empty: constant velocity
