@@ -11,6 +11,14 @@ if(ROBICP_BUILD_PEERS)
   add_subdirectory(peers)
 endif()
 
+# KISS-ICP's odometry beside `robicp map` (bench/peers/kiss), apart from the Open3D/PCL peers: built only when
+# ROBICP_KISS_ICP_DIR names a KISS-ICP source tree (and ROBICP_SOPHUS_DIR a Sophus one). Off by default.
+set(ROBICP_KISS_ICP_DIR "" CACHE PATH "KISS-ICP source tree: builds bench/peers/kiss_map")
+set(ROBICP_SOPHUS_DIR "" CACHE PATH "Sophus source tree (header-only), for kiss_map")
+if(ROBICP_KISS_ICP_DIR)
+  add_subdirectory(peers/kiss)
+endif()
+
 # Module by module against libpointmatcher (bench/libpointmatcher/bench_modules.cpp), built only when
 # ROBICP_LIBPOINTMATCHER_DIR names a directory with libpointmatcherConfig.cmake (its build or install tree).
 set(ROBICP_LIBPOINTMATCHER_DIR "" CACHE PATH "Directory with libpointmatcherConfig.cmake: builds bench_modules")
