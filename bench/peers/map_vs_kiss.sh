@@ -2,7 +2,7 @@
 # `robicp map` beside KISS-ICP's odometry (`kiss_map`, bench/peers/kiss; docs/peers.md) on the same sequences:
 # each sequence on 1 and 2 threads, the two tools interleaved (A, B, A, B, RUNS times each, pinned to cores
 # 0 or 0-1), both trajectories scored by `robicp map-eval`. Prints a markdown table: ms per scan (median and
-# 95th percentile of each run's scans, the median over the runs), the end-point and relative errors.
+# 95th percentile of each run's scans, the smallest over the runs), the end-point and relative errors.
 #
 # usage: bench/peers/map_vs_kiss.sh SEQ...   (e.g. sim:route kitti:/data/kitti/00; from the repository root)
 # environment: ROBICP (build/robicp), KISS (build/bench/peers/kiss_map), THREADS ("1 2"), RUNS (2),
@@ -26,7 +26,7 @@ scan_ms() {
     awk -v s="$scale" '{ v[NR - 1] = $1 * s } END { p = int(NR * 95 / 100); if (p > NR - 1) p = NR - 1;
                         printf "%.1f %.1f\n", v[int(NR / 2)], v[p] }'
 }
-median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+min() { printf '%s\n' "$@" | sort -g | head -1; }
 
 # One run of a tool into $dir; appends "median p95" to $dir.ms.
 run_tool() {
@@ -52,7 +52,7 @@ mkdir -p "$OUT"
 echo "| sequence | tool | threads | ms/scan median | ms/scan p95 | end point | relative error per 10 m |"
 echo "|---|---|---:|---:|---:|---|---|"
 for seq in "$@"; do
-  name=$(tr -c 'A-Za-z0-9_.-' '_' <<<"$seq")
+  name=$(printf '%s' "$seq" | tr -c 'A-Za-z0-9_.-' '_')
   for t in $THREADS; do
     rm -f "$OUT/$name-robicp-$t.ms" "$OUT/$name-kiss-$t.ms"
     for ((r = 0; r < RUNS; r++)); do
@@ -60,7 +60,7 @@ for seq in "$@"; do
     done
     for tool in robicp kiss; do
       dir="$OUT/$name-$tool-$t"
-      med=$(median $(cut -d' ' -f1 "$dir.ms")) p95=$(median $(cut -d' ' -f2 "$dir.ms"))
+      med=$(min $(cut -d' ' -f1 "$dir.ms")) p95=$(min $(cut -d' ' -f2 "$dir.ms"))
       echo "| $seq | $([[ $tool == kiss ]] && echo KISS-ICP || echo robicp) | $t | $med | $p95 | $(errors "$dir") |"
     done
   done
