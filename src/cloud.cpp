@@ -70,4 +70,19 @@ Index PointCloud::count_non_finite() const {
   return n;
 }
 
+Eigen::Vector3d finite_centroid(const Eigen::Ref<const Matrix3Xf>& points) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Index n = 0;
+  for (Index i = 0; i < points.cols(); ++i) {
+    if (!points.col(i).allFinite()) continue;
+    sum += points.col(i).cast<double>();
+    ++n;
+  }
+  return n > 0 ? Eigen::Vector3d(sum / static_cast<double>(n)) : Eigen::Vector3d::Zero();
+}
+
+Matrix3Xf centred_on(const Eigen::Ref<const Matrix3Xf>& points, const Eigen::Vector3d& origin) {
+  return (points.cast<double>().colwise() - origin).cast<float>();
+}
+
 }  // namespace robicp

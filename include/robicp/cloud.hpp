@@ -36,4 +36,10 @@ struct PointCloud {
   Index count_non_finite() const;
 };
 
+// Centroid of the finite points (zero if none): one NaN must not turn every centred point into NaN.
+Eigen::Vector3d finite_centroid(const Eigen::Ref<const Matrix3Xf>& points);
+// The points relative to `origin`, subtracted in double: a float origin far from zero would be off by up to its
+// ulp (6 cm at 1e6 m).
+Matrix3Xf centred_on(const Eigen::Ref<const Matrix3Xf>& points, const Eigen::Vector3d& origin);
+
 }  // namespace robicp

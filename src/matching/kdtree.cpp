@@ -71,13 +71,7 @@ int KdTree::knn_seeded(const float* q, int k, const int* seeds, int n_seeds, int
 }
 
 float KdTree::bound_of(const float* q, const int* ids, int n, float cap) const {
-  const Eigen::Map<const Eigen::Vector3f> qv(q);
-  float worst = 0;
-  for (int j = 0; j < n; ++j) {
-    if (ids[j] < 0) return cap;  // fewer than n candidates: no bound
-    worst = std::max(worst, (points_.col(ids[j]) - qv).squaredNorm());
-  }
-  return std::min(cap, bound_covering(worst));
+  return bound_of_points(points_, q, ids, n, cap);
 }
 
 void KdTree::knn_packet(int count, const float* const* queries, int k, int* const* ids, float* const* dists2,

@@ -86,7 +86,7 @@ struct TrackedKnn::ThreeOfFour {
   float bound[4], d[4][4], outsider_min[4];
 };
 
-TrackedKnn::TrackedKnn(const KdTree& tree, int k, float max_dist, int extra)
+TrackedKnn::TrackedKnn(const NeighbourSearch& tree, int k, float max_dist, int extra)
     : tree_(tree),
       k_(std::clamp(k, 1, kMaxTracked - 1)),
       tracked_(std::min(k_ + std::max(extra, 1), kMaxTracked)),
@@ -115,8 +115,8 @@ void TrackedKnn::update(const Matrix3Xf& queries) {
 Index TrackedKnn::update_range(const Matrix3Xf& queries, Index begin, Index end, bool first) {
   // The searched ones go to the tree kPacket at a time, in spatial order.
   const float reach = max_dist_ * kReach;
-  Index pending[KdTree::kPacket];
-  float bounds[KdTree::kPacket];
+  Index pending[NeighbourSearch::kPacket];
+  float bounds[NeighbourSearch::kPacket];
   int count = 0;
   Index searched = 0;
   Index last = -1;  // the last query searched (its answer is known)
@@ -136,7 +136,7 @@ Index TrackedKnn::update_range(const Matrix3Xf& queries, Index begin, Index end,
     // Searched a guard band beyond max_dist, so a query with no neighbour in range still learns how far the
     // nearest outsider is and can skip the tree while it moves less than that.
     bounds[count++] = std::min(reach * reach, bound);
-    if (count == KdTree::kPacket) {
+    if (count == NeighbourSearch::kPacket) {
       last = pending[count - 1];
       searched += search(queries, pending, bounds, count);
     }
@@ -145,10 +145,10 @@ Index TrackedKnn::update_range(const Matrix3Xf& queries, Index begin, Index end,
 }
 
 int TrackedKnn::search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count) {
-  const float* q[KdTree::kPacket];
-  int* t_ids[KdTree::kPacket];
-  float* t_d[KdTree::kPacket];
-  float* t_xyz[KdTree::kPacket];
+  const float* q[NeighbourSearch::kPacket];
+  int* t_ids[NeighbourSearch::kPacket];
+  float* t_d[NeighbourSearch::kPacket];
+  float* t_xyz[NeighbourSearch::kPacket];
   for (int l = 0; l < count; ++l) {
     q[l] = queries.col(which[l]).data();
     t_ids[l] = tracked_ids_.data() + which[l] * tracked_;
@@ -264,7 +264,7 @@ int TrackedKnn::sorted_members(const float* q, Index i, int* ids, float* d2) con
 // outsider can have come closer.
 bool TrackedKnn::accept(Index i, const int* ids, const float* d2, int members, float outsider_min, float& bound) {
   // The tracked_ members (distinct: one search's answer) bound the tracked_-th neighbour.
-  if (members == tracked_) bound = KdTree::bound_covering(d2[tracked_ - 1]);
+  if (members == tracked_) bound = NeighbourSearch::bound_covering(d2[tracked_ - 1]);
   const int have = std::min(members, k_);
   const float kth = have > 0 ? std::sqrt(d2[have - 1]) : 0.f;
   if (!detail::members_are_nearest(kth, outsider_min, max_dist_, have == k_)) return false;

@@ -10,7 +10,7 @@
 #include <limits>
 #include <vector>
 
-#include "robicp/matching/kdtree.hpp"
+#include "robicp/matching/neighbour_search.hpp"
 
 namespace robicp {
 
@@ -20,7 +20,7 @@ std::vector<Index> spatial_order(const Matrix3Xf& points);
 
 class TrackedKnn {
  public:
-  TrackedKnn(const KdTree& tree, int k, float max_dist = std::numeric_limits<float>::infinity(), int extra = 1);
+  TrackedKnn(const NeighbourSearch& tree, int k, float max_dist = std::numeric_limits<float>::infinity(), int extra = 1);
 
   // New positions of the queries (same count every call; the first call searches all of them).
   void update(const Matrix3Xf& queries);
@@ -46,7 +46,7 @@ class TrackedKnn {
   // Searches the `count` queries `which` (bounds: squared) as one packet; count is reset to 0. Returns count.
   int search(const Matrix3Xf& queries, const Index* which, const float* bounds, int& count);
 
-  const KdTree& tree_;
+  const NeighbourSearch& tree_;
   int k_;                           // matches kept
   int tracked_;                     // neighbours tracked per query: k + extra
   float max_dist_;

@@ -16,18 +16,6 @@ namespace robicp {
 namespace {
 constexpr int kMaxKnn = 64;  // matches per point (TrackedKnn's bound)
 
-// Centroid of the finite points (zero if none): one NaN must not turn every centred point into NaN.
-Eigen::Vector3d finite_centroid(const Matrix3Xf& points) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Index n = 0;
-  for (Index i = 0; i < points.cols(); ++i) {
-    if (!points.col(i).allFinite()) continue;
-    sum += points.col(i).cast<double>();
-    ++n;
-  }
-  return n > 0 ? Eigen::Vector3d(sum / static_cast<double>(n)) : Eigen::Vector3d::Zero();
-}
-
 void run_filters(const DataFilterChain& filters, PointCloud& cloud, std::uint64_t seed) {
   Rng rng(seed);
   apply_filters(filters, cloud, rng);
@@ -106,12 +94,26 @@ std::shared_ptr<const Reference> Icp::index_reference(PointCloud cloud) const {
   require_memory(64 * static_cast<std::uint64_t>(cloud.size()), "the kd-tree of a reference of " + std::to_string(cloud.size()) + " points", kSubsampleAdvice);
   auto ref = std::make_shared<Reference>();
   ref->origin = finite_centroid(cloud.points);
-  // Subtracted in double: a float origin far from zero would be off by up to its ulp (6 cm at 1e6 m).
-  cloud.points = (cloud.points.cast<double>().colwise() - ref->origin).cast<float>();
+  cloud.points = centred_on(cloud.points, ref->origin);
   const auto t0 = Clock::now();
-  ref->tree = std::make_unique<KdTree>(cloud.points, pipeline_.matcher.leaf_size);
+  ref->search = std::make_shared<const KdTree>(cloud.points, pipeline_.matcher.leaf_size);
   ref->kdtree_seconds = since(t0);
   ref->cloud = std::move(cloud);
+  return ref;
+}
+
+std::shared_ptr<const Reference> Icp::reference_of(PointCloud centred, const Eigen::Vector3d& origin,
+                                                   std::shared_ptr<const NeighbourSearch> search) const {
+  if (centred.empty()) throw Error("the reference is empty after its data filters");
+  if (!search || search->size() != centred.size())
+    throw Error("reference_of: the search has " + std::to_string(search ? search->size() : 0) +
+                " points, the reference " + std::to_string(centred.size()));
+  require_reference_normals(centred);
+  require_match_needs(pipeline_, centred, false);
+  auto ref = std::make_shared<Reference>();
+  ref->cloud = std::move(centred);
+  ref->origin = origin;
+  ref->search = std::move(search);
   return ref;
 }
 
@@ -238,7 +240,7 @@ std::shared_ptr<PreparedStart> Icp::make_start(const PointCloud& reading, const 
     for (Index j = 0; j < max_dist2.size(); ++j) largest2 = std::max(largest2, max_dist2[j]);  // NaN: skipped
     max_dist = std::sqrt(largest2);
   }
-  auto s = std::make_shared<PreparedStart>(*ref.tree, k, max_dist);
+  auto s = std::make_shared<PreparedStart>(*ref.search, k, max_dist);
   s->reference = &ref;
   s->reading_points = reading.size();
   s->initial = initial.matrix();

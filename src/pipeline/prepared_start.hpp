@@ -19,7 +19,7 @@ struct PreparedStart {
   Eigen::ArrayXf max_dist2;  // KDTreeVarDistMatcher: each point's squared own distance, loop order
   TrackedKnn knn;       // after its update at the start
   double seconds = 0;   // what preparing it took
-  PreparedStart(const KdTree& tree, int k, float max_dist) : knn(tree, k, max_dist) {}
+  PreparedStart(const NeighbourSearch& tree, int k, float max_dist) : knn(tree, k, max_dist) {}
 };
 
 // `local` moved by p -> T (scale p) in float (the same rounding for prepare_start and the loop), in chunks on

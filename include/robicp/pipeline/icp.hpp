@@ -12,6 +12,7 @@
 #include "robicp/filters/data_filter.hpp"
 #include "robicp/matching/kdtree.hpp"
 #include "robicp/matching/matcher.hpp"
+#include "robicp/matching/neighbour_search.hpp"
 #include "robicp/minimizers/error_minimizer.hpp"
 #include "robicp/outliers/outlier_filter.hpp"
 #include "robicp/pipeline/observer.hpp"
@@ -62,12 +63,13 @@ struct Result {
   Eigen::Matrix4d matrix() const;  // the full map [scale R | t] as a homogeneous 4x4
 };
 
-// A filtered reference with its kd-tree: built once, shared by any number of registrations (and threads).
-// Points are stored relative to `origin` (the reference centroid) for numerical conditioning.
+// A filtered reference with its neighbour search (a kd-tree, or a map's own): built once, shared by any number
+// of registrations (and threads). Points are stored relative to `origin` (the reference centroid, or a map's
+// origin) for numerical conditioning; the search's ids are the cloud's columns.
 struct Reference {
   PointCloud cloud;               // filtered, centred on origin
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  std::unique_ptr<KdTree> tree;
+  std::shared_ptr<const NeighbourSearch> search;
   double filter_seconds = 0, kdtree_seconds = 0;
 };
 
@@ -92,6 +94,10 @@ class Icp {
   std::shared_ptr<const Reference> prepare_reference(PointCloud reference, std::uint64_t seed = 1) const;
   // The kd-tree of a reference that is already filtered (e.g. a map whose points carry their normals).
   std::shared_ptr<const Reference> index_reference(PointCloud filtered_reference) const;
+  // A reference searched by `search` (no kd-tree): `centred` is the filtered reference relative to `origin`,
+  // its columns the search's ids (e.g. a map that keeps its own index). The same checks as index_reference.
+  std::shared_ptr<const Reference> reference_of(PointCloud centred, const Eigen::Vector3d& origin,
+                                                std::shared_ptr<const NeighbourSearch> search) const;
   // Stage 1 on the reading.
   PointCloud filter_reading(PointCloud reading, std::uint64_t seed = 2, double* seconds = nullptr) const;
   // Registers a filtered reading onto a prepared reference from `initial` (reading -> reference). Throws
