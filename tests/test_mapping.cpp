@@ -140,6 +140,22 @@ TEST(Mapper, IndoorOutdoorRouteDriftsLessThanOnePercent) {
   EXPECT_LT(e.end_translation, 0.01 * e.length) << "end-point error " << e.end_translation << " m over " << e.length << " m";
 }
 
+// The map searched by its voxels instead of a kd-tree: the same matches (exact kNN both), so the same route up
+// to the order of equal distances' matches.
+TEST(Mapper, VoxelSearchFollowsTheKdTreesRoute) {
+  const auto route = study::make_route_dataset(1);
+  MapperOptions voxels;
+  voxels.search = MapSearch::Voxels;
+  Mapper a(default_mapping_pipeline(), MapperOptions{}), b(default_mapping_pipeline(), voxels);
+  for (int i = 0; i < 40; ++i) {
+    const ScanRecord& ra = a.add(route->scan(i), i == 0 ? route->pose(0) : a.predict());
+    const ScanRecord& rb = b.add(route->scan(i), i == 0 ? route->pose(0) : b.predict());
+    EXPECT_EQ(rb.status, ra.status) << "scan " << i;
+    EXPECT_LT((rb.pose.translation() - ra.pose.translation()).norm(), 1e-5) << "scan " << i;
+    EXPECT_LE(std::abs(rb.map_points - ra.map_points), 20) << "scan " << i << ": the maps differ by a few points at most";
+  }
+}
+
 TEST(KittiSequence, PosesAreCameraPosesTimesTheCalibration) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(test::temp_dir()) / "kitti_seq";

@@ -62,6 +62,11 @@ Result Mapper::align(const PointCloud& reading, const Reference& reference, cons
   return traced_->result;
 }
 
+std::shared_ptr<const Reference> Mapper::voxel_reference() {
+  LocalMap::Centred map = map_.centred();
+  return icp_.reference_of(std::move(map.cloud), map.origin, std::move(map.search));
+}
+
 const ScanRecord& Mapper::add(const PointCloud& scan, const Eigen::Isometry3d& prior) {
   const auto t0 = Clock::now();
   ScanRecord r;
@@ -74,7 +79,7 @@ const ScanRecord& Mapper::add(const PointCloud& scan, const Eigen::Isometry3d& p
   if (map_.empty()) {
     r.status = "first";
   } else {
-    const auto reference = icp_.index_reference(map_.cloud());
+    const auto reference = options_.search == MapSearch::KdTree ? icp_.index_reference(map_.cloud()) : voxel_reference();
     const Result res = align(reading, *reference, r);
     r.iterations = res.iterations;
     r.status = to_string(res.status);

@@ -1,12 +1,14 @@
 #pragma once
 // The map of scan-to-map ICP: the last scans (a moving window, by count or by distance), in the world frame,
-// with their normals, randomly decimated to a maximum density. Rebuilt into a kd-tree reference per scan.
+// with their normals, randomly decimated to a maximum density. Kept in a voxel map that is its own neighbour
+// search, updated scan by scan (no tree to rebuild).
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <deque>
-#include <unordered_map>
+#include <memory>
 
 #include "robicp/cloud.hpp"
+#include "robicp/mapping/voxel_map.hpp"
 
 namespace robicp::mapping {
 
@@ -24,27 +26,27 @@ class LocalMap {
   // Adds a scan (points with normals, world frame) taken at `pose`: its points go, in a random order, into the
   // cells that are not full yet; then scans that left the window are dropped.
   void add(const PointCloud& scan_world, const Eigen::Isometry3d& pose);
-  // Every kept point with its normal.
+  // Every kept point with its normal (oldest scan first).
   PointCloud cloud() const;
-  Index size() const { return points_; }
-  int scans() const { return static_cast<int>(blocks_.size()); }
-  bool empty() const { return blocks_.empty(); }
+  Index size() const { return voxels_->size(); }
+  int scans() const { return static_cast<int>(positions_.size()); }
+  bool empty() const { return positions_.empty(); }
+
+  // The map as a registration's reference: its points relative to their centroid, and the search over them
+  // (ids: the cloud's columns). Valid until the next add.
+  struct Centred {
+    PointCloud cloud;
+    Eigen::Vector3d origin;
+    std::shared_ptr<const NeighbourSearch> search;
+  };
+  Centred centred();
 
  private:
-  struct Block {
-    Eigen::Vector3d position;
-    PointCloud points;
-    std::vector<std::int64_t> cells;
-  };
-  std::int64_t cell_of(const Eigen::Vector3f& p) const;
-  void drop_oldest();
-
   WindowOptions options_;
   std::uint64_t seed_;
   std::uint64_t added_ = 0;
-  std::deque<Block> blocks_;
-  std::unordered_map<std::int64_t, int> occupancy_;
-  Index points_ = 0;
+  std::deque<Eigen::Vector3d> positions_;  // of the scans in the window, oldest first
+  std::shared_ptr<VoxelMap> voxels_;
 };
 
 }  // namespace robicp::mapping

@@ -13,8 +13,13 @@
 
 namespace robicp::mapping {
 
+// How a scan's registration searches the map: a kd-tree built over it per scan (the faster on the simulated
+// route, docs in the voxel map's header), or the voxel map's own exact search (no tree; same answers).
+enum class MapSearch { KdTree, Voxels };
+
 struct MapperOptions {
   WindowOptions window;
+  MapSearch search = MapSearch::KdTree;
   // A registration that moves the scan farther than this from its prior is rejected (kept at the prior, not
   // added to the map): a diverged ICP must not poison the map.
   double max_correction_m = 2.0, max_correction_deg = 30;
@@ -69,6 +74,7 @@ class Mapper {
 
  private:
   Result align(const PointCloud& reading, const Reference& reference, const ScanRecord& r);
+  std::shared_ptr<const Reference> voxel_reference();  // the map searched by its voxels (MapSearch::Voxels)
   Icp icp_;
   MapperOptions options_;
   LocalMap map_;
