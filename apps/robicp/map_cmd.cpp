@@ -2,6 +2,7 @@
 // trajectory and the plot of several runs (the paper's Fig. 4) are robicp_mapping's (mapping/).
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 
 #include "commands.hpp"
@@ -39,6 +40,8 @@ void add_map_commands(CLI::App& app) {
   map->add_option("--window", o->mapper.window.scans, "keep the last N scans in the map (0: no limit)")->capture_default_str();
   map->add_option("--window-distance", o->mapper.window.distance, "and only those within this distance (m; 0: off)")->capture_default_str();
   map->add_option("--max-density", o->mapper.window.max_density, "map points per m^3 (random decimation)")->capture_default_str();
+  map->add_option("--map-search", o->mapper.search, "how registrations search the map: kdtree (built per scan; default) or voxels (the map's own)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, mapping::MapSearch>{{"kdtree", mapping::MapSearch::KdTree}, {"voxels", mapping::MapSearch::Voxels}}));
   map->add_flag("--offline", o->offline, "no window: every scan stays in the map (the paper's offline ground truth)");
   map->add_option("--odometry", o->odometry, "TUM poses of an odometry to take the prior from (default: constant velocity)")->check(CLI::ExistingFile);
   map->add_option("--scans", o->scans, "only the first N scans");
