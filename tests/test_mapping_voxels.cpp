@@ -188,6 +188,19 @@ TEST(VoxelMap, DroppingAScanLeavesWhatInsertingTheRestWould) {
   expect_exact(map, q, 3, 0.25f);
 }
 
+TEST(VoxelMap, RollingWindowStaysExact) {
+  VoxelMap map(0.2, 8);
+  for (int s = 0; s < 12; ++s) {
+    const PointCloud c = scene(3000, Eigen::Vector3f(0.3f * s, 0.2f, 0), static_cast<std::uint64_t>(50 + s));
+    map.add_scan(c, identity(c.size()));
+    if (map.scans() > 3) map.drop_oldest_scan();  // points leave voxels that later scans still fill
+    map.set_origin(Eigen::Vector3d(0.3 * s, 0, 0));
+    const Matrix3Xf q = queries(map.local_points(), 60, static_cast<std::uint64_t>(s));
+    expect_exact(map, q, 3, kInf);
+    expect_exact(map, q, 5, 0.2f * 0.2f);
+  }
+}
+
 namespace {
 // The map's former form: each scan a block of kept points; a point is kept while its cell holds fewer than cap.
 struct BlockMap {
