@@ -41,9 +41,9 @@ void add_map_commands(CLI::App& app) {
   map->add_option("--param", o->parameter, "its parameter (k, lambda, ratio, distance)")->capture_default_str();
   map->add_option("--window", o->mapper.window.scans, "keep the last N scans in the map (0: no limit)")->capture_default_str();
   map->add_option("--window-distance", o->mapper.window.distance, "and only those within this distance (m; 0: off)")->capture_default_str();
-  map->add_option("--max-density", o->mapper.window.max_density, "map points per m^3 (random decimation)")->capture_default_str();
-  map->add_option("--map-search", o->mapper.search, "how registrations search the map: kdtree (built per scan; default) or voxels (the map's own)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, mapping::MapSearch>{{"kdtree", mapping::MapSearch::KdTree}, {"voxels", mapping::MapSearch::Voxels}}));
+  map->add_option("--max-density", o->mapper.window.max_density, "map points per m^3 (random decimation; the odometry preset's default: 250)")->capture_default_str();
+  map->add_option("--map-search", o->mapper.search, "how registrations search the map: auto (kdtree up to 100 k map points, then voxels), kdtree (built per scan) or voxels (the map's own); default auto")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, mapping::MapSearch>{{"auto", mapping::MapSearch::Auto}, {"kdtree", mapping::MapSearch::KdTree}, {"voxels", mapping::MapSearch::Voxels}}));
   map->add_flag("--offline", o->offline, "no window: every scan stays in the map (the paper's offline ground truth)");
   map->add_option("--odometry", o->odometry, "TUM poses of an odometry to take the prior from (default: constant velocity)")->check(CLI::ExistingFile);
   map->add_option("--scans", o->scans, "only the first N scans");
@@ -57,8 +57,9 @@ void add_map_commands(CLI::App& app) {
   map->add_option("--view", v->dir, "write DIR/registration.png and DIR/view.html of one scan's registration onto the map");
   map->add_option("--view-scan", v->scan, "the scan --view shows (0-based; scan 0 starts the map)")->capture_default_str();
   map->add_option("--view-points", v->points, "points in view.html, all clouds together")->capture_default_str();
-  map->callback([o, v] {
+  map->callback([o, v, map] {
     share_main_heap_between_threads();
+    o->density_given = map->count("--max-density") > 0;
     if (!v->dir.empty()) o->mapper.trace_scan = v->scan;
     const std::optional<mapping::TracedScan> traced = mapping::run_map(*o);
     if (!v->dir.empty()) write_map_view(*v, traced);

@@ -94,7 +94,8 @@ const ScanRecord& Mapper::add(const PointCloud& scan, const Eigen::Isometry3d& p
     r.status = "first";
   } else {
     if (gate_) icp_.set_max_distance(r.gate = gate_->distance());
-    const auto reference = options_.search == MapSearch::KdTree ? icp_.index_reference(map_.cloud()) : voxel_reference();
+    const bool voxels = options_.search == MapSearch::Voxels || (options_.search == MapSearch::Auto && map_.size() > kVoxelSearchAbove);
+    const auto reference = voxels ? voxel_reference() : icp_.index_reference(map_.cloud());
     const Result res = align(reading, *reference, r);
     r.iterations = res.iterations;
     r.status = to_string(res.status);

@@ -12,6 +12,7 @@ const std::string& odometry_config_yaml() {
 readingDataPointsFilters:
   - VoxelGridDataPointsFilter: {vSizeX: 0.3, vSizeY: 0.3, vSizeZ: 0.3}
   - SurfaceNormalDataPointsFilter: {knn: 10, keepNormals: 1}
+  - MaxPointCountDataPointsFilter: {maxCount: 8000}
 referenceDataPointsFilters:
   - SurfaceNormalDataPointsFilter: {knn: 10, keepNormals: 1}
 matcher:
@@ -28,7 +29,8 @@ transformationCheckers:
 
 Pipeline odometry_pipeline() { return parse_pipeline(odometry_config_yaml(), "<odometry preset>"); }
 
-MapperOptions odometry_mapper_options(MapperOptions base, double max_range) {
+MapperOptions odometry_mapper_options(MapperOptions base, double max_range, bool keep_density) {
+  if (!keep_density) base.window.max_density = kOdometryMapDensity;
   GateOptions gate;
   gate.max_range = std::max(1.0, max_range);
   base.gate = gate;

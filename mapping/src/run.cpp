@@ -100,7 +100,7 @@ std::optional<TracedScan> run_map(MapOptions o) {
   if (o.offline) o.mapper.window = {0, 0, o.mapper.window.max_density, o.mapper.window.cell};
   o.mapper.seed = o.seed;
   const std::vector<Eigen::Isometry3d> odometry = read_odometry(o, n);
-  if (odometry_preset(o)) o.mapper = odometry_mapper_options(o.mapper, scan_reach(seq->scan(0)));
+  if (odometry_preset(o)) o.mapper = odometry_mapper_options(o.mapper, scan_reach(seq->scan(0)), o.density_given);
   Mapper mapper(make_pipeline(o), o.mapper);
   std::vector<Eigen::Isometry3d> truth;
   map_scans(*seq, n, odometry, o.progress, mapper, truth);

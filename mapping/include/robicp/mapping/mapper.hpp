@@ -14,13 +14,16 @@
 
 namespace robicp::mapping {
 
-// How a scan's registration searches the map: a kd-tree built over it per scan (the faster on the simulated
-// route, docs in the voxel map's header), or the voxel map's own exact search (no tree; same answers).
-enum class MapSearch { KdTree, Voxels };
+// How a scan's registration searches the map: a kd-tree built over it per scan, or the voxel map's own exact
+// search (no tree; the same neighbours). The tree's build grows with the map, the voxel search does not: on the
+// simulated route the tree is 1.5x faster with the 20-scan window (40-80 k points) and 2.3x slower by the end of
+// an --offline run (757 k points), the two even near 100 k points. Auto picks by the map's size at each scan.
+enum class MapSearch { Auto, KdTree, Voxels };
+constexpr Index kVoxelSearchAbove = 100000;  // MapSearch::Auto: map points above which the voxel search is used
 
 struct MapperOptions {
   WindowOptions window;
-  MapSearch search = MapSearch::KdTree;
+  MapSearch search = MapSearch::Auto;
   // A registration that moves the scan farther than this from its prior is rejected (kept at the prior, not
   // added to the map): a diverged ICP must not poison the map.
   double max_correction_m = 2.0, max_correction_deg = 30;

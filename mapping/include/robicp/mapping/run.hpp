@@ -21,7 +21,8 @@ struct MapOptions {
   std::string odometry;  // TUM poses to take each prior from; empty: constant velocity
   std::string out = "map-out", label;  // output folder; the run's name on the plot (empty: the filter's)
   int scans = 0;         // only the first N scans (0: all)
-  bool offline = false;  // no window: every scan stays in the map
+  bool offline = false;
+  bool density_given = false;  // --max-density was given: the odometry preset keeps it  // no window: every scan stays in the map
   bool progress = true;  // a progress bar on stderr
   std::uint64_t seed = 1;
   MapperOptions mapper;
